@@ -1,0 +1,243 @@
+//! The seed paper's three-stage cascade, solved exactly (PHYSICS.md, paper eq. 1-48).
+//!
+//! 1. Front axle, eq. (1)-(7): `m1 y1'' + c1 y1' + k1 y1 = F(t)`.
+//! 2. Boom suspension, eq. (8), relative coordinate `z2 = y2 - y1`:
+//!    `m2 z2'' + c2 z2' + k2 z2 = -m2 y1''`; the root's absolute acceleration is then
+//!    `y2'' = -(c2 z2' + k2 z2) / m2`.
+//! 3. Cantilever modes, eq. (9)-(48): `q_i'' + 2 z_i w_i q_i' + w_i^2 q_i = -eta_i y2''`,
+//!    tip deflection relative to the root `w(L) = sum_i X_i(L) q_i`, absolute `y2 + w(L)`.
+//!
+//! Each stage drives the next one-way, as in the paper. The chain is one block-triangular
+//! linear system solved by [`LinearSystem`] (matrix exponential): exact for the pulse at every
+//! sample, and exact for piecewise-linear records by recursion. With a base-acceleration
+//! input the first two stages are replaced by the measured `y2''` (integrated exactly, from
+//! rest, for the absolute root height).
+
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
+
+use super::cantilever::CantileverMode;
+use super::linear_system::LinearSystem;
+use crate::error::NumericalError;
+use crate::excitation::Excitation;
+use crate::model::Model;
+
+/// Physical parameters of the cascade, SI.
+#[derive(Debug, Clone, Serialize)]
+pub struct CascadeParameters {
+    /// m1, kg.
+    pub axle_mass: f64,
+    /// c1, N s/m.
+    pub axle_damping: f64,
+    /// k1, N/m.
+    pub axle_stiffness: f64,
+    /// m2, kg.
+    pub root_mass: f64,
+    /// c2, N s/m.
+    pub suspension_damping: f64,
+    /// k2, N/m.
+    pub suspension_stiffness: f64,
+    /// Retained cantilever modes with their damping ratios.
+    pub modes: Vec<CantileverMode>,
+}
+
+impl CascadeParameters {
+    /// The model's parameters with the first `mode_count` modes at the boom's damping ratio.
+    pub fn from_model(model: &Model, mode_count: usize) -> Result<Self, NumericalError> {
+        let modes = super::cantilever::cantilever_modes(
+            &model.boom.section,
+            model.boom.length,
+            mode_count,
+            model.boom.damping_ratio,
+        )?;
+        Ok(Self {
+            axle_mass: model.sprayer.front_axle_mass,
+            axle_damping: model.sprayer.tyre_damping,
+            axle_stiffness: model.sprayer.tyre_stiffness,
+            root_mass: model.suspension.fixed_end_mass,
+            suspension_damping: model.suspension.damping,
+            suspension_stiffness: model.suspension.stiffness,
+            modes,
+        })
+    }
+}
+
+/// The cascade's time histories, sampled at `t = k dt`. SI units.
+#[derive(Debug, Clone, Serialize)]
+pub struct CascadeResponse {
+    /// Time, s.
+    pub time: Vec<f64>,
+    /// The input: axle force (N) or root acceleration (m/s^2).
+    pub input: Vec<f64>,
+    /// Front-axle displacement y1, m (absent for a base-acceleration input).
+    pub y1: Option<Vec<f64>>,
+    /// Boom root displacement y2, m.
+    pub y2: Vec<f64>,
+    /// Boom root acceleration y2'', m/s^2.
+    pub root_acceleration: Vec<f64>,
+    /// Tip deflection relative to the root w(L, t), m.
+    pub tip_rel: Vec<f64>,
+    /// Absolute tip displacement y2 + w(L, t), m.
+    pub tip_abs: Vec<f64>,
+}
+
+/// How a pulse is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PulseEvaluation {
+    /// Each sample from the closed-form expression.
+    Direct,
+    /// The exact first-order-hold recursion over the pulse as a record.
+    Recursion,
+}
+
+// output rows
+const OUT_Y1: usize = 0;
+const OUT_Y2: usize = 1;
+const OUT_ROOT_ACC: usize = 2;
+const OUT_TIP_REL: usize = 3;
+const OUT_TIP_ABS: usize = 4;
+
+/// The cascade as a linear system.
+#[derive(Debug, Clone)]
+pub struct Cascade {
+    /// The parameters it was built from.
+    pub parameters: CascadeParameters,
+    force_system: LinearSystem,
+    base_system: LinearSystem,
+}
+
+impl Cascade {
+    /// Builds both forms (force input, base-acceleration input).
+    pub fn new(parameters: CascadeParameters) -> Self {
+        let force_system = force_driven_system(&parameters);
+        let base_system = base_driven_system(&parameters.modes);
+        Self {
+            parameters,
+            force_system,
+            base_system,
+        }
+    }
+
+    /// The force-driven linear system (states `y1, y1', z2, z2', q_i, q_i'`).
+    pub fn force_system(&self) -> &LinearSystem {
+        &self.force_system
+    }
+
+    /// Response to an excitation on the grid `t = k dt`, `k = 0..=steps`.
+    pub fn respond(
+        &self,
+        excitation: &Excitation,
+        dt: f64,
+        steps: usize,
+        pulse_evaluation: PulseEvaluation,
+    ) -> Result<CascadeResponse, NumericalError> {
+        let time: Vec<f64> = (0..=steps).map(|k| k as f64 * dt).collect();
+        let input: Vec<f64> = time.iter().map(|&t| excitation.value(t)).collect();
+        let (rows, base) = match excitation {
+            Excitation::Pulse(p) => match pulse_evaluation {
+                PulseEvaluation::Direct => (
+                    self.force_system
+                        .pulse_response(p.amplitude, p.duration, dt, steps)?,
+                    false,
+                ),
+                PulseEvaluation::Recursion => {
+                    let record = p.to_record(steps as f64 * dt);
+                    (
+                        self.force_system.record_response(&record, dt, steps)?,
+                        false,
+                    )
+                }
+            },
+            Excitation::Force(r) => (self.force_system.record_response(r, dt, steps)?, false),
+            Excitation::BaseAcceleration(r) => {
+                (self.base_system.record_response(r, dt, steps)?, true)
+            }
+        };
+        let col = |i: usize| rows.iter().map(|y| y[i]).collect::<Vec<f64>>();
+        Ok(CascadeResponse {
+            y1: (!base).then(|| col(OUT_Y1)),
+            y2: col(OUT_Y2),
+            root_acceleration: col(OUT_ROOT_ACC),
+            tip_rel: col(OUT_TIP_REL),
+            tip_abs: col(OUT_TIP_ABS),
+            time,
+            input,
+        })
+    }
+}
+
+/// Writes the modal rows: `q' = p`, `p' = -w^2 q - 2 z w p - eta y2''`, where `y2''` is the
+/// row vector `acc` (over the upstream states) plus `acc_u` times the input.
+fn add_modes(
+    a: &mut DMatrix<f64>,
+    b: &mut DVector<f64>,
+    c: &mut DMatrix<f64>,
+    modes: &[CantileverMode],
+    first: usize,
+    acc: &[f64],
+    acc_u: f64,
+) {
+    for (i, m) in modes.iter().enumerate() {
+        let (q, p) = (first + 2 * i, first + 2 * i + 1);
+        let w = m.angular_frequency;
+        a[(q, p)] = 1.0;
+        a[(p, q)] = -w * w;
+        a[(p, p)] = -2.0 * m.damping_ratio * w;
+        for (j, &aj) in acc.iter().enumerate() {
+            a[(p, j)] -= m.participation * aj;
+        }
+        b[p] -= m.participation * acc_u;
+        c[(OUT_TIP_REL, q)] = m.tip_shape;
+        c[(OUT_TIP_ABS, q)] = m.tip_shape;
+    }
+}
+
+fn force_driven_system(p: &CascadeParameters) -> LinearSystem {
+    let n = 4 + 2 * p.modes.len();
+    let mut a = DMatrix::zeros(n, n);
+    let mut b = DVector::zeros(n);
+    let mut c = DMatrix::zeros(5, n);
+    let mut d = DVector::zeros(5);
+    let (m1, c1, k1) = (p.axle_mass, p.axle_damping, p.axle_stiffness);
+    let (m2, c2, k2) = (p.root_mass, p.suspension_damping, p.suspension_stiffness);
+    // stage 1: y1' = v1, v1' = (F - c1 v1 - k1 y1) / m1
+    a[(0, 1)] = 1.0;
+    a[(1, 0)] = -k1 / m1;
+    a[(1, 1)] = -c1 / m1;
+    b[1] = 1.0 / m1;
+    // stage 2: z2' = u2, u2' = -y1'' - (c2 u2 + k2 z2) / m2
+    a[(2, 3)] = 1.0;
+    a[(3, 0)] = k1 / m1;
+    a[(3, 1)] = c1 / m1;
+    b[3] = -1.0 / m1;
+    a[(3, 2)] = -k2 / m2;
+    a[(3, 3)] = -c2 / m2;
+    // root acceleration y2'' = -(c2 u2 + k2 z2) / m2
+    let acc = [0.0, 0.0, -k2 / m2, -c2 / m2];
+    add_modes(&mut a, &mut b, &mut c, &p.modes, 4, &acc, 0.0);
+    c[(OUT_Y1, 0)] = 1.0;
+    for row in [OUT_Y2, OUT_TIP_ABS] {
+        c[(row, 0)] = 1.0;
+        c[(row, 2)] = 1.0;
+    }
+    c[(OUT_ROOT_ACC, 2)] = acc[2];
+    c[(OUT_ROOT_ACC, 3)] = acc[3];
+    d[OUT_ROOT_ACC] = 0.0;
+    LinearSystem { a, b, c, d }
+}
+
+fn base_driven_system(modes: &[CantileverMode]) -> LinearSystem {
+    // states: y2, y2', q_i, q_i'; input u = y2''
+    let n = 2 + 2 * modes.len();
+    let mut a = DMatrix::zeros(n, n);
+    let mut b = DVector::zeros(n);
+    let mut c = DMatrix::zeros(5, n);
+    let mut d = DVector::zeros(5);
+    a[(0, 1)] = 1.0;
+    b[1] = 1.0;
+    add_modes(&mut a, &mut b, &mut c, modes, 2, &[], 1.0);
+    c[(OUT_Y2, 0)] = 1.0;
+    c[(OUT_TIP_ABS, 0)] = 1.0;
+    d[OUT_ROOT_ACC] = 1.0;
+    LinearSystem { a, b, c, d }
+}

@@ -1,0 +1,121 @@
+//! Error types shared by the library.
+//!
+//! [`InputError`] is what a user can fix (a model file, a CSV record, a command-line value): it
+//! names the source, the field or line, the value and the rule. [`NumericalError`] is a
+//! computation that failed (an unstable step, a matrix that is not positive definite). The
+//! binary maps the first to exit code 2 and the second to exit code 1.
+
+use std::path::PathBuf;
+
+/// Bad input: names where it is, what it is and which rule it breaks.
+#[derive(Debug, thiserror::Error)]
+pub enum InputError {
+    /// A file could not be read.
+    #[error("{file}: cannot read: {source}")]
+    Read {
+        /// The file.
+        file: PathBuf,
+        /// The operating system's reason.
+        source: std::io::Error,
+    },
+    /// A file is not well-formed (syntax, unknown or missing key, wrong type).
+    #[error("{file}: {message}")]
+    Parse {
+        /// The file (or `<embedded default>`).
+        file: String,
+        /// The parser's message, which names the key and line.
+        message: String,
+    },
+    /// A value breaks a rule.
+    #[error("{source_name}: field `{field}` = {value}: {rule}")]
+    Invalid {
+        /// The file, or `command line`.
+        source_name: String,
+        /// The field (dotted path) or option.
+        field: String,
+        /// The value as given.
+        value: String,
+        /// The rule it breaks.
+        rule: String,
+    },
+    /// A line of a record file (CSV) is wrong.
+    #[error("{file}, line {line}: {message}")]
+    Record {
+        /// The file.
+        file: PathBuf,
+        /// 1-based line number (the header is line 1).
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+impl InputError {
+    /// Shorthand for [`InputError::Invalid`].
+    pub fn invalid(
+        source_name: impl Into<String>,
+        field: impl Into<String>,
+        value: impl std::fmt::Display,
+        rule: impl Into<String>,
+    ) -> Self {
+        InputError::Invalid {
+            source_name: source_name.into(),
+            field: field.into(),
+            value: value.to_string(),
+            rule: rule.into(),
+        }
+    }
+}
+
+/// A computation that failed.
+#[derive(Debug, thiserror::Error)]
+pub enum NumericalError {
+    /// The solution became non-finite or grew without bound.
+    #[error("solution diverged at t = {time} s (step {step}): {detail}")]
+    Diverged {
+        /// Simulated time, s.
+        time: f64,
+        /// Step index.
+        step: usize,
+        /// What was seen.
+        detail: String,
+    },
+    /// A matrix that must be symmetric positive definite is not.
+    #[error("{matrix} is not positive definite (pivot {index})")]
+    NotPositiveDefinite {
+        /// Which matrix.
+        matrix: String,
+        /// Failing pivot index.
+        index: usize,
+    },
+    /// A root or fit did not converge.
+    #[error("{what} did not converge: {detail}")]
+    NoConvergence {
+        /// What was solved.
+        what: String,
+        /// Details.
+        detail: String,
+    },
+}
+
+/// Any boomdyn error.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// Bad input.
+    #[error(transparent)]
+    Input(#[from] InputError),
+    /// Failed computation.
+    #[error(transparent)]
+    Numerical(#[from] NumericalError),
+    /// Writing output failed.
+    #[error("cannot write {path}: {source}")]
+    Write {
+        /// The path.
+        path: PathBuf,
+        /// The operating system's reason.
+        source: std::io::Error,
+    },
+}
+
+/// Result with [`Error`].
+pub type Result<T, E = Error> = std::result::Result<T, E>;

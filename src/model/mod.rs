@@ -1,0 +1,11 @@
+//! Model files: serde types ([`ModelFile`]), validated SI model ([`Model`]), loading.
+
+mod file;
+mod load;
+mod param;
+mod validated;
+
+pub use file::*;
+pub use load::{load_model, parse_model, DEFAULT_MODEL_TOML, DEFAULT_MODEL_TYPE_B_TOML};
+pub use param::Param;
+pub use validated::*;

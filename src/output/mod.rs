@@ -1,0 +1,11 @@
+//! Output: CSV time series, the JSON summary, and writing them to a folder safely.
+
+mod summary;
+mod text;
+mod timeseries;
+mod write;
+
+pub use summary::*;
+pub use text::format_text;
+pub use timeseries::Table;
+pub use write::write_outputs;

@@ -1,0 +1,4 @@
+//! Reference solutions for tests and benches: independent numerical integrations of the same
+//! equations, with no shared code path with the exact solvers they check.
+
+pub mod rk4;

@@ -1,0 +1,225 @@
+//! One simulation run: a validated request in, responses and their summary out.
+//!
+//! This is what `boomdyn run` does, as a library call: choose the excitation (the paper's
+//! pulse at a speed, a force record or a base-acceleration record), solve the closed-form
+//! cascade on the output grid, and summarise.
+
+use std::path::PathBuf;
+
+use crate::closed_form::{Cascade, CascadeParameters, CascadeResponse, PulseEvaluation};
+use crate::error::{Error, InputError};
+use crate::excitation::{Excitation, PiecewiseLinear, RectangularPulse};
+use crate::model::{self, Model, KMH_TO_M_PER_S};
+use crate::output::{ExcitationSummary, MethodSummary, Methods, ModeSummary, Summary, Table};
+
+/// The excitation a run asks for.
+#[derive(Debug, Clone)]
+pub enum ExcitationRequest {
+    /// The paper's pulse at the run's speed; `force` (N) overrides the model's pulse table.
+    Pulse {
+        /// Explicit amplitude F0, N.
+        force: Option<f64>,
+    },
+    /// A front-axle force record (`t,force`).
+    ForceRecord {
+        /// Where it was read from.
+        path: PathBuf,
+        /// The record.
+        record: PiecewiseLinear,
+    },
+    /// A boom-root acceleration record (`t,accel`).
+    BaseAcceleration {
+        /// Where it was read from.
+        path: PathBuf,
+        /// The record.
+        record: PiecewiseLinear,
+    },
+}
+
+/// A validated run request. Speeds in m/s, times in s.
+#[derive(Debug, Clone)]
+pub struct RunRequest {
+    /// Forward speed, m/s.
+    pub speed: f64,
+    /// Excitation.
+    pub excitation: ExcitationRequest,
+    /// Number of cantilever modes.
+    pub modes: usize,
+    /// Output step, s.
+    pub dt: f64,
+    /// Duration, s.
+    pub duration: f64,
+}
+
+impl RunRequest {
+    /// The model's defaults: its default speed, the pulse, its modes and time grid.
+    pub fn defaults(model: &Model) -> Result<Self, InputError> {
+        Ok(Self {
+            speed: model.default_speed,
+            excitation: ExcitationRequest::Pulse { force: None },
+            modes: model.simulation.modes,
+            dt: model.simulation.dt,
+            duration: model.simulation.duration,
+        })
+    }
+
+    /// Number of output steps (the grid is `k dt`, k = 0..=steps, covering the duration).
+    pub fn steps(&self) -> usize {
+        (self.duration / self.dt - 1e-9).ceil().max(1.0) as usize
+    }
+}
+
+/// Largest number of output samples accepted (keeps a mistyped dt from filling the disk).
+pub const MAX_SAMPLES: usize = 50_000_000;
+
+/// Checks the request's numbers against the rules (named by CLI option).
+pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
+    let src = "command line";
+    model::check_dt(src, "--dt", request.dt)?;
+    model::check_duration(src, "--duration", request.duration)?;
+    model::check_modes(src, "--modes", request.modes)?;
+    if !(request.speed.is_finite() && request.speed > 0.0) {
+        return Err(InputError::invalid(
+            src,
+            "--speed",
+            request.speed / KMH_TO_M_PER_S,
+            "speed must be a finite number > 0 km/h",
+        ));
+    }
+    if let ExcitationRequest::Pulse { force: Some(f) } = request.excitation {
+        if !f.is_finite() {
+            return Err(InputError::invalid(
+                src,
+                "--pulse-force",
+                f,
+                "must be a finite number of N",
+            ));
+        }
+    }
+    if request.duration / request.dt > MAX_SAMPLES as f64 {
+        return Err(InputError::invalid(
+            src,
+            "--dt",
+            request.dt,
+            format!("duration / dt must not exceed {MAX_SAMPLES} samples"),
+        ));
+    }
+    Ok(())
+}
+
+/// A run's responses and summary.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    /// The closed-form response.
+    pub closed_form: CascadeResponse,
+    /// The summary.
+    pub summary: Summary,
+}
+
+/// The excitation and its summary entry for a request.
+pub fn build_excitation(
+    model: &Model,
+    request: &RunRequest,
+) -> Result<(Excitation, ExcitationSummary), InputError> {
+    Ok(match &request.excitation {
+        ExcitationRequest::Pulse { force } => {
+            let amplitude = match force {
+                Some(f) => *f,
+                None => model.pulse_force_at(request.speed)?,
+            };
+            let pulse = RectangularPulse {
+                amplitude,
+                duration: model.pulse_duration_at(request.speed),
+            };
+            (
+                Excitation::Pulse(pulse),
+                ExcitationSummary {
+                    kind: "pulse".into(),
+                    speed_kmh: Some(request.speed / KMH_TO_M_PER_S),
+                    pulse_force_n: Some(pulse.amplitude),
+                    pulse_duration_s: Some(pulse.duration),
+                    file: None,
+                },
+            )
+        }
+        ExcitationRequest::ForceRecord { path, record } => (
+            Excitation::Force(record.clone()),
+            record_summary("force_record", path),
+        ),
+        ExcitationRequest::BaseAcceleration { path, record } => (
+            Excitation::BaseAcceleration(record.clone()),
+            record_summary("base_acceleration", path),
+        ),
+    })
+}
+
+fn record_summary(kind: &str, path: &std::path::Path) -> ExcitationSummary {
+    ExcitationSummary {
+        kind: kind.into(),
+        speed_kmh: None,
+        pulse_force_n: None,
+        pulse_duration_s: None,
+        file: Some(path.display().to_string()),
+    }
+}
+
+/// Runs the closed-form cascade for a request.
+pub fn run(model: &Model, request: &RunRequest) -> Result<RunResult, Error> {
+    validate_request(request)?;
+    let (excitation, excitation_summary) = build_excitation(model, request)?;
+    let parameters = CascadeParameters::from_model(model, request.modes)?;
+    let cascade = Cascade::new(parameters);
+    let response = cascade.respond(
+        &excitation,
+        request.dt,
+        request.steps(),
+        PulseEvaluation::Direct,
+    )?;
+    let closed_form = summarise(&response);
+    let summary = Summary {
+        model: model.name.clone(),
+        model_source: model.source.clone(),
+        excitation: excitation_summary,
+        dt_s: request.dt,
+        duration_s: request.steps() as f64 * request.dt,
+        static_tip_sag_m: model.boom.static_tip_sag(),
+        modes: cascade
+            .parameters
+            .modes
+            .iter()
+            .map(|m| ModeSummary {
+                index: m.index,
+                frequency_hz: m.frequency_hz(),
+                damping_ratio: m.damping_ratio,
+                participation: m.participation,
+            })
+            .collect(),
+        methods: Methods { closed_form },
+        assumptions: model.assumptions.clone(),
+    };
+    Ok(RunResult {
+        closed_form: response,
+        summary,
+    })
+}
+
+/// Metrics of a cascade response.
+pub fn summarise(r: &CascadeResponse) -> MethodSummary {
+    MethodSummary::from_histories(&r.time, &r.tip_abs, &r.tip_rel, r.y1.as_deref(), &r.y2)
+}
+
+/// The `timeseries.csv` table of a run: `t, force|accel, y1, y2, tip_rel, tip_abs`.
+pub fn timeseries_table(result: &RunResult) -> Table {
+    let r = &result.closed_form;
+    let mut t = Table::new();
+    t.push("t", r.time.clone());
+    let input_name = if r.y1.is_some() { "force" } else { "accel" };
+    t.push(input_name, r.input.clone());
+    if let Some(y1) = &r.y1 {
+        t.push("y1", y1.clone());
+    }
+    t.push("y2", r.y2.clone());
+    t.push("tip_rel", r.tip_rel.clone());
+    t.push("tip_abs", r.tip_abs.clone());
+    t
+}

@@ -42,10 +42,10 @@ pub struct RunArgs {
     #[arg(long, value_name = "FILE")]
     pub model: Option<PathBuf>,
     /// Forward speed, km/h; default: the model's default speed.
-    #[arg(long, value_name = "KMH")]
+    #[arg(long, value_name = "KMH", allow_hyphen_values = true)]
     pub speed: Option<f64>,
     /// Pulse amplitude F0, N; default: the model's pulse table at the speed.
-    #[arg(long, value_name = "N", conflicts_with_all = ["force", "base_motion"])]
+    #[arg(long, value_name = "N", allow_hyphen_values = true, conflicts_with_all = ["force", "base_motion"])]
     pub pulse_force: Option<f64>,
     /// Front-axle force record instead of the pulse: CSV `t,force` (s, N), linear between
     /// samples.
@@ -58,10 +58,10 @@ pub struct RunArgs {
     #[arg(long, value_name = "N")]
     pub modes: Option<usize>,
     /// Output time step, s; default: the model's (0.001).
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub dt: Option<f64>,
     /// Simulated duration, s; default: the model's (5).
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub duration: Option<f64>,
     /// Folder for timeseries.csv and summary.json (created if needed).
     #[arg(long, value_name = "DIR")]

@@ -50,11 +50,15 @@ pub fn cantilever_root(i: usize) -> Result<f64, NumericalError> {
             hi = x;
         }
         let step = f / frequency_function_derivative(x);
+        if step.abs() <= ROOT_TOLERANCE * x.abs() {
+            // Newton converges quadratically: this last step takes the root to rounding
+            return Ok(x - step);
+        }
         let mut next = x - step;
         if !(next > lo && next < hi) {
             next = 0.5 * (lo + hi);
         }
-        if (next - x).abs() <= ROOT_TOLERANCE * next.abs() || hi - lo <= ROOT_TOLERANCE * hi {
+        if hi - lo <= ROOT_TOLERANCE * hi {
             return Ok(next);
         }
         x = next;

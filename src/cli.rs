@@ -24,6 +24,19 @@ pub struct Cli {
 pub enum Command {
     /// Drive the sprayer over the obstacle and report the boom tip's motion.
     Run(RunArgs),
+    /// Regenerate the validation report (REPORT.md and SVG plots) from the code.
+    Validate(ValidateArgs),
+}
+
+/// `boomdyn validate`.
+#[derive(Debug, Args)]
+pub struct ValidateArgs {
+    /// Model file (TOML); default: the embedded SWAN3WP-500, type A section.
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// Folder for REPORT.md and the plots.
+    #[arg(long, value_name = "DIR", default_value = "validation")]
+    pub out: PathBuf,
 }
 
 /// Output format of the summary on stdout.

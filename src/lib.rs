@@ -31,5 +31,6 @@ pub mod model;
 pub mod output;
 pub mod reference;
 pub mod run;
+pub mod validation;
 
 pub use error::{Error, InputError, NumericalError, Result};

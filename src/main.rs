@@ -8,12 +8,13 @@ use std::process::ExitCode;
 use clap::Parser;
 
 use boomdyn::Error;
-use cli::{Cli, Command, Format, RunArgs};
+use cli::{Cli, Command, Format, RunArgs, ValidateArgs};
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Run(args) => run(args),
+        Command::Validate(args) => validate(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -49,5 +50,14 @@ fn run(args: &RunArgs) -> Result<(), Error> {
         Format::Json => println!("{json}"),
         Format::Text => print!("{}", boomdyn::output::format_text(&result.summary)),
     }
+    Ok(())
+}
+
+fn validate(args: &ValidateArgs) -> Result<(), Error> {
+    let model = boomdyn::model::load_model(args.model.as_deref())?;
+    let files = boomdyn::validation::generate(&model)?;
+    let refs: Vec<(&str, Vec<u8>)> = files.iter().map(|(n, b)| (n.as_str(), b.clone())).collect();
+    boomdyn::output::write_outputs(&args.out, &refs)?;
+    println!("wrote {} files to {}", files.len(), args.out.display());
     Ok(())
 }

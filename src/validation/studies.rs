@@ -1,0 +1,315 @@
+//! The paper's parameter studies, regenerated: speed (paper Figure 12), boom length
+//! (Figure 13), cross-section (Figure 14), and the sensitivity to the values the paper does
+//! not report.
+
+use super::cases::{self, TipMetrics, MANY_MODES};
+use super::markdown::{m4, opt_s3, s3, MdTable};
+use super::plot::{LinePlot, Series};
+use super::Section;
+use crate::error::Error;
+use crate::excitation::Excitation;
+use crate::model::{parse_model, Model, DEFAULT_MODEL_TYPE_B_TOML, KMH_TO_M_PER_S};
+
+/// The paper's three speeds, km/h.
+pub const SPEEDS_KMH: [f64; 3] = [4.0, 6.0, 8.0];
+/// Seven one-side lengths, m (paper Figure 13).
+pub const LENGTHS_M: [f64; 7] = [3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0];
+/// Unreported fixed-end masses tried, kg.
+pub const ROOT_MASSES_KG: [f64; 6] = [25.0, 50.0, 100.0, 200.0, 400.0, 800.0];
+
+/// Numbers the claims table needs from the studies.
+#[derive(Debug, Clone, Default)]
+pub struct Findings {
+    /// Per speed: (speed km/h, metrics of tip_abs, 1 mode).
+    pub speed: Vec<(f64, TipMetrics)>,
+    /// Per length: (L, first peak, second peak, static sag), converged series.
+    pub length_peaks: Vec<(f64, Option<f64>, Option<f64>, f64)>,
+    /// The same with 1 mode, as the paper.
+    pub length_peaks_one_mode: Vec<(f64, Option<f64>, Option<f64>, f64)>,
+    /// Per section: (name, measured decay rate 1/s, metrics, z w1 1/s).
+    pub section: Vec<(String, f64, TipMetrics, f64)>,
+    /// Per m2: (m2, up, down).
+    pub root_mass: Vec<(f64, f64, f64)>,
+    /// Largest |y1| at 4 km/h, m.
+    pub axle_peak_4kmh: f64,
+    /// Pulse impulse F0 t0 per speed, N s.
+    pub pulse_impulses: Vec<f64>,
+    /// Modal decay rates z w of axle, suspension and boom mode 1, 1/s.
+    pub decay_rates: [f64; 3],
+}
+
+fn metrics_row(label: String, m: &TipMetrics) -> Vec<String> {
+    vec![
+        label,
+        m4(m.up.0),
+        s3(m.up.1),
+        m4(m.down.0),
+        s3(m.down.1),
+        opt_s3(m.period),
+        opt_s3(m.settling),
+    ]
+}
+
+const METRIC_HEADER: [&str; 7] = [
+    "case",
+    "up (m)",
+    "t up (s)",
+    "down (m)",
+    "t down (s)",
+    "period (s)",
+    "settles (s)",
+];
+
+/// Speed study: 4, 6, 8 km/h, paper pulse, closed form (1 mode as the paper, and 10 modes).
+pub fn speed(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
+    let mut table = MdTable::new(&METRIC_HEADER);
+    let mut series = Vec::new();
+    let axle = crate::closed_form::Sdof::from_mck(
+        model.sprayer.front_axle_mass,
+        model.sprayer.tyre_damping,
+        model.sprayer.tyre_stiffness,
+    );
+    let suspension = crate::closed_form::Sdof::from_mck(
+        model.suspension.fixed_end_mass,
+        model.suspension.damping,
+        model.suspension.stiffness,
+    );
+    let boom1 = crate::closed_form::cantilever_modes(
+        &model.boom.section,
+        model.boom.length,
+        1,
+        model.boom.damping_ratio,
+    )?[0];
+    findings.decay_rates = [
+        axle.damping_ratio * axle.angular_frequency,
+        suspension.damping_ratio * suspension.angular_frequency,
+        boom1.damping_ratio * boom1.angular_frequency,
+    ];
+    for (color, v) in SPEEDS_KMH.into_iter().enumerate() {
+        let e = cases::paper_pulse(model, v * KMH_TO_M_PER_S)?;
+        for (modes, dashed) in [(1, false), (MANY_MODES, true)] {
+            let r = cases::closed_form(model, &e, modes)?;
+            let m = TipMetrics::of(&r.time, &r.tip_abs);
+            if modes == 1 {
+                findings.speed.push((v, m));
+                if v == SPEEDS_KMH[0] {
+                    let y1 = r.y1.as_deref().unwrap_or(&[]);
+                    findings.axle_peak_4kmh = y1.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+                }
+                if let Excitation::Pulse(p) = &e {
+                    findings.pulse_impulses.push(p.amplitude * p.duration);
+                }
+            }
+            let label = format!("{v} km/h, closed form, {modes} mode(s)");
+            table.row(metrics_row(label.clone(), &m));
+            series.push(Series {
+                label,
+                x: r.time.clone(),
+                y: r.tip_abs.clone(),
+                dashed,
+                color,
+            });
+        }
+    }
+    let plot = LinePlot {
+        title: "Absolute tip displacement vs speed (paper Figure 12), type A, L = 5 m".into(),
+        x_label: "time t (s)".into(),
+        y_label: "tip displacement y2 + w(L) (m)".into(),
+        series,
+    };
+    Ok(Section {
+        markdown: format!(
+            "## Speed (paper Figure 12)\n\nThe paper's pulse (F0 = 4800, 5200, 6320 N for \
+             t0 = 0.1 m / speed) drives the cascade. Tip displacement is absolute (root + \
+             deflection), from static equilibrium.\n\n![speed study](speed.svg)\n\n{}\n",
+            table.render()
+        ),
+        plots: vec![("speed.svg".into(), plot)],
+    })
+}
+
+/// The first two upward peaks (local maxima above 5 % of the largest |x|), in time order.
+fn first_two_peaks(x: &[f64]) -> (Option<f64>, Option<f64>) {
+    let floor = 0.05 * x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let peaks: Vec<f64> = (1..x.len() - 1)
+        .filter(|&k| x[k] > x[k - 1] && x[k] >= x[k + 1] && x[k] > floor)
+        .map(|k| x[k])
+        .take(2)
+        .collect();
+    (peaks.first().copied(), peaks.get(1).copied())
+}
+
+/// Length study: seven one-side lengths at 6 km/h, type A.
+pub fn length(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
+    let e = cases::paper_pulse(model, 6.0 * KMH_TO_M_PER_S)?;
+    let mut header = METRIC_HEADER.to_vec();
+    header.extend([
+        "1st / 2nd peak, 1 mode (m)",
+        "1st / 2nd peak (m)",
+        "f1 (Hz)",
+        "static sag (m)",
+    ]);
+    let mut table = MdTable::new(&header);
+    let mut series = Vec::new();
+    let opt_m4 = |p: Option<f64>| p.map_or_else(|| "-".to_string(), m4);
+    for l in LENGTHS_M {
+        let m = cases::variant(model, |m| m.boom.length = l);
+        let r = cases::closed_form(&m, &e, MANY_MODES)?;
+        let r1 = cases::closed_form(&m, &e, 1)?;
+        let tm = TipMetrics::of(&r.time, &r.tip_abs);
+        let (p1, p2) = first_two_peaks(&r.tip_abs);
+        let (q1, q2) = first_two_peaks(&r1.tip_abs);
+        let sag = m.boom.static_tip_sag();
+        findings.length_peaks.push((l, p1, p2, sag));
+        findings.length_peaks_one_mode.push((l, q1, q2, sag));
+        let f1 =
+            crate::closed_form::cantilever_modes(&m.boom.section, l, 1, 0.0)?[0].frequency_hz();
+        let mut row = metrics_row(format!("L = {l} m"), &tm);
+        row.extend([
+            format!("{} / {}", opt_m4(q1), opt_m4(q2)),
+            format!("{} / {}", opt_m4(p1), opt_m4(p2)),
+            format!("{f1:.4}"),
+            m4(sag),
+        ]);
+        table.row(row);
+        series.push(Series {
+            label: format!("L = {l} m"),
+            x: r.time,
+            y: r.tip_abs,
+            dashed: false,
+            color: series.len(),
+        });
+    }
+    let plot = LinePlot {
+        title: "Absolute tip displacement vs boom length (paper Figure 13), 6 km/h".into(),
+        x_label: "time t (s)".into(),
+        y_label: "tip displacement y2 + w(L) (m)".into(),
+        series,
+    };
+    Ok(Section {
+        markdown: format!(
+            "## Boom length (paper Figure 13)\n\nType A section, 6 km/h, closed form with \
+             {MANY_MODES} modes (curves and metrics) and with 1 mode as the paper (peaks \
+             column). The static self-weight sag rho A g L^4 / (8 E I) is listed \
+             apart: the dynamics are about static equilibrium.\n\n![length study](length.svg)\n\n{}\n",
+            table.render()
+        ),
+        plots: vec![("length.svg".into(), plot)],
+    })
+}
+
+/// Decay rate (1/s) of the relative tip motion: least-squares slope of ln|peak| over the
+/// successive extrema of the boom's first-mode oscillation after the pulse.
+fn decay_rate(t: &[f64], x: &[f64]) -> f64 {
+    let floor = 0.02 * x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let pts: Vec<(f64, f64)> = (1..x.len() - 1)
+        .filter(|&k| {
+            let a = x[k].abs();
+            a > x[k - 1].abs() && a >= x[k + 1].abs() && a > floor
+        })
+        .map(|k| (t[k], x[k].abs().ln()))
+        .collect();
+    let n = pts.len() as f64;
+    let (sx, sy) = pts.iter().fold((0.0, 0.0), |(a, b), p| (a + p.0, b + p.1));
+    let (mx, my) = (sx / n, sy / n);
+    let (sxy, sxx) = pts.iter().fold((0.0, 0.0), |(a, b), p| {
+        (a + (p.0 - mx) * (p.1 - my), b + (p.0 - mx).powi(2))
+    });
+    -sxy / sxx
+}
+
+/// Section study: type A vs type B at 5 m, 6 km/h.
+pub fn section(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
+    let b = parse_model(DEFAULT_MODEL_TYPE_B_TOML, "<embedded type B model>")?;
+    let mut header = METRIC_HEADER.to_vec();
+    header.extend(["f1 (Hz)", "decay rate (1/s)"]);
+    let mut table = MdTable::new(&header);
+    let mut series = Vec::new();
+    for m in [model, &b] {
+        let e = cases::paper_pulse(m, 6.0 * KMH_TO_M_PER_S)?;
+        let r = cases::closed_form(m, &e, MANY_MODES)?;
+        let tm = TipMetrics::of(&r.time, &r.tip_abs);
+        let rate = decay_rate(&r.time, &r.tip_rel);
+        let name = format!("type {}", m.boom.section_name);
+        let mode1 = crate::closed_form::cantilever_modes(
+            &m.boom.section,
+            m.boom.length,
+            1,
+            m.boom.damping_ratio,
+        )?[0];
+        let f1 = mode1.frequency_hz();
+        findings.section.push((
+            name.clone(),
+            rate,
+            tm,
+            mode1.damping_ratio * mode1.angular_frequency,
+        ));
+        let mut row = metrics_row(name.clone(), &tm);
+        row.extend([format!("{f1:.4}"), format!("{rate:.3}")]);
+        table.row(row);
+        series.push(Series {
+            label: name,
+            x: r.time,
+            y: r.tip_abs,
+            dashed: false,
+            color: series.len(),
+        });
+    }
+    let plot = LinePlot {
+        title: "Absolute tip displacement, type A vs type B (paper Figure 14), 6 km/h".into(),
+        x_label: "time t (s)".into(),
+        y_label: "tip displacement y2 + w(L) (m)".into(),
+        series,
+    };
+    Ok(Section {
+        markdown: format!(
+            "## Cross-section (paper Figure 14)\n\nL = 5 m, 6 km/h, closed form with \
+             {MANY_MODES} modes, both at the same modal damping ratio. The decay rate is the \
+             least-squares slope of ln|extremum| of the tip deflection relative to the root: \
+             for one dominant mode it is z w1.\n\n![section study](section.svg)\n\n{}\n",
+            table.render()
+        ),
+        plots: vec![("section.svg".into(), plot)],
+    })
+}
+
+/// Sensitivity to the unreported fixed-end mass m2, 4 km/h.
+pub fn root_mass(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
+    let e = cases::paper_pulse(model, 4.0 * KMH_TO_M_PER_S)?;
+    let mut header = METRIC_HEADER.to_vec();
+    header.extend(["suspension f (Hz)"]);
+    let mut table = MdTable::new(&header);
+    let mut series = Vec::new();
+    for m2 in ROOT_MASSES_KG {
+        let m = cases::variant(model, |m| m.suspension.fixed_end_mass = m2);
+        let r = cases::closed_form(&m, &e, 1)?;
+        let tm = TipMetrics::of(&r.time, &r.tip_abs);
+        findings.root_mass.push((m2, tm.up.0, tm.down.0));
+        let f2 = (m.suspension.stiffness / m2).sqrt() / (2.0 * std::f64::consts::PI);
+        let mut row = metrics_row(format!("m2 = {m2} kg"), &tm);
+        row.push(format!("{f2:.3}"));
+        table.row(row);
+        series.push(Series {
+            label: format!("m2 = {m2} kg"),
+            x: r.time,
+            y: r.tip_abs,
+            dashed: false,
+            color: series.len(),
+        });
+    }
+    let plot = LinePlot {
+        title: "Sensitivity to the unreported fixed-end mass m2, 4 km/h, 1 mode".into(),
+        x_label: "time t (s)".into(),
+        y_label: "tip displacement y2 + w(L) (m)".into(),
+        series,
+    };
+    Ok(Section {
+        markdown: format!(
+            "## Sensitivity to the fixed-end mass m2\n\nThe paper does not report m2; the \
+             model assumes 100 kg. 4 km/h, closed form, 1 mode as the paper.\n\n\
+             ![m2 sensitivity](root_mass.svg)\n\n{}\n",
+            table.render()
+        ),
+        plots: vec![("root_mass.svg".into(), plot)],
+    })
+}

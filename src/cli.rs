@@ -26,6 +26,80 @@ pub enum Command {
     Run(RunArgs),
     /// Regenerate the validation report (REPORT.md and SVG plots) from the code.
     Validate(ValidateArgs),
+    /// Run many cases (speed, length, section, m2, k2, c2) in parallel, one summary row each.
+    Sweep(SweepArgs),
+}
+
+/// `boomdyn sweep`: lists on the command line extend those of the sweep file.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// Base model file (TOML); default: the embedded SWAN3WP-500, type A section.
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// Sweep file (TOML lists: speeds_kmh, lengths_m, fixed_end_mass_kg, ...).
+    #[arg(long, value_name = "FILE")]
+    pub file: Option<PathBuf>,
+    /// Speeds, km/h (comma-separated).
+    #[arg(
+        long,
+        value_name = "KMH,...",
+        value_delimiter = ',',
+        allow_hyphen_values = true
+    )]
+    pub speeds: Vec<f64>,
+    /// One-side boom lengths, m.
+    #[arg(
+        long,
+        value_name = "M,...",
+        value_delimiter = ',',
+        allow_hyphen_values = true
+    )]
+    pub lengths: Vec<f64>,
+    /// Fixed-end masses m2, kg.
+    #[arg(
+        long,
+        value_name = "KG,...",
+        value_delimiter = ',',
+        allow_hyphen_values = true
+    )]
+    pub m2: Vec<f64>,
+    /// Suspension stiffnesses k2, N/m.
+    #[arg(
+        long,
+        value_name = "N/M,...",
+        value_delimiter = ',',
+        allow_hyphen_values = true
+    )]
+    pub k2: Vec<f64>,
+    /// Suspension dampings c2, N s/m.
+    #[arg(
+        long,
+        value_name = "NS/M,...",
+        value_delimiter = ',',
+        allow_hyphen_values = true
+    )]
+    pub c2: Vec<f64>,
+    /// Sections: A, B (paper Table 2) or names from the sweep file's custom_sections.
+    #[arg(long, value_name = "NAME,...", value_delimiter = ',')]
+    pub sections: Vec<String>,
+    /// Pulse force for every case, N; default: the model's table at each speed.
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub pulse_force: Option<f64>,
+    /// Cantilever modes per case; default: the model's.
+    #[arg(long, value_name = "N")]
+    pub modes: Option<usize>,
+    /// Output step, s; default: the model's.
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub dt: Option<f64>,
+    /// Duration, s; default: the model's.
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub duration: Option<f64>,
+    /// Worker threads; default: one per core.
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub threads: usize,
+    /// Folder for sweep.csv.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
 }
 
 /// `boomdyn validate`.

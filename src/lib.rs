@@ -31,6 +31,7 @@ pub mod model;
 pub mod output;
 pub mod reference;
 pub mod run;
+pub mod sweep;
 pub mod validation;
 
 pub use error::{Error, InputError, NumericalError, Result};

@@ -118,6 +118,71 @@ impl Cascade {
         }
     }
 
+    /// The structured exact stepper of the force-driven system for step `dt` (s).
+    pub fn stepper(&self, dt: f64) -> super::CascadeStepper {
+        let tips: Vec<f64> = self.parameters.modes.iter().map(|m| m.tip_shape).collect();
+        super::CascadeStepper::new(&self.force_system, &tips, dt)
+    }
+
+    /// Response to a pulse by the structured stepper (exact), when both pulse edges lie on
+    /// the grid; `None` otherwise (use [`Cascade::respond`]).
+    pub fn pulse_response_on_grid(
+        &self,
+        pulse: &crate::excitation::RectangularPulse,
+        dt: f64,
+        steps: usize,
+    ) -> Result<Option<CascadeResponse>, NumericalError> {
+        let k_end = (pulse.duration / dt).round();
+        if (pulse.duration - k_end * dt).abs() > super::linear_system::GRID_SNAP_TOLERANCE * dt {
+            return Ok(None);
+        }
+        let k_end = k_end as usize;
+        let mut stepper = self.stepper(dt);
+        let p = &self.parameters;
+        let (c2m, k2m) = (
+            p.suspension_damping / p.root_mass,
+            p.suspension_stiffness / p.root_mass,
+        );
+        let n = steps + 1;
+        let mut r = CascadeResponse {
+            time: (0..n).map(|k| k as f64 * dt).collect(),
+            input: (0..n)
+                .map(|k| if k < k_end { pulse.amplitude } else { 0.0 })
+                .collect(),
+            y1: Some(Vec::with_capacity(n)),
+            y2: Vec::with_capacity(n),
+            root_acceleration: Vec::with_capacity(n),
+            tip_rel: Vec::with_capacity(n),
+            tip_abs: Vec::with_capacity(n),
+        };
+        let record = |s: &super::CascadeStepper, r: &mut CascadeResponse| {
+            let (y1, y2, w) = (s.axle_displacement(), s.root_displacement(), s.tip_rel());
+            let (z2, u2) = s.suspension_state();
+            if let Some(v) = r.y1.as_mut() {
+                v.push(y1);
+            }
+            r.y2.push(y2);
+            r.root_acceleration.push(-(c2m * u2 + k2m * z2));
+            r.tip_rel.push(w);
+            r.tip_abs.push(y2 + w);
+        };
+        record(&stepper, &mut r);
+        for k in 0..steps {
+            let u = if k < k_end { pulse.amplitude } else { 0.0 };
+            stepper.step(u, u);
+            record(&stepper, &mut r);
+            let last = r.tip_abs[k + 1];
+            if !last.is_finite() {
+                return Err(NumericalError::Diverged {
+                    time: (k + 1) as f64 * dt,
+                    step: k + 1,
+                    detail: "non-finite tip displacement".into(),
+                });
+            }
+        }
+        Ok(Some(r))
+    }
+
     /// The force-driven linear system (states `y1, y1', z2, z2', q_i, q_i'`).
     pub fn force_system(&self) -> &LinearSystem {
         &self.force_system

@@ -7,8 +7,10 @@ pub mod cantilever;
 pub mod cascade;
 pub mod linear_system;
 pub mod sdof;
+pub mod stepper;
 
 pub use cantilever::{cantilever_modes, cantilever_root, mode_shape, CantileverMode};
 pub use cascade::{Cascade, CascadeParameters, CascadeResponse, PulseEvaluation};
 pub use linear_system::LinearSystem;
 pub use sdof::Sdof;
+pub use stepper::CascadeStepper;

@@ -1,0 +1,268 @@
+//! What a sweep varies: a Cartesian product of parameter lists, from a sweep file (TOML) or
+//! from command-line lists.
+//!
+//! ```toml
+//! speeds_kmh = [4.0, 6.0, 8.0]
+//! lengths_m = [4.0, 5.0, 6.0]
+//! fixed_end_mass_kg = [50.0, 100.0, 200.0]
+//! suspension_stiffness_n_per_m = [84000.0]
+//! suspension_damping_n_s_per_m = [472.4]
+//! sections = ["A", "B"]          # the paper's Table 2 sections, or named ones below
+//! [[custom_sections]]
+//! name = "C"
+//! area_m2 = 1.8e-3
+//! second_moment_of_area_m4 = 1.5e-7
+//! ```
+//!
+//! An absent list keeps the base model's value. Speeds need a pulse force: inside the model's
+//! table it is interpolated, outside it `pulse_force_n` must be given.
+
+use std::path::Path;
+
+use serde::Deserialize;
+
+use crate::error::InputError;
+use crate::model::{
+    parse_model, Model, DEFAULT_MODEL_TOML, DEFAULT_MODEL_TYPE_B_TOML, KMH_TO_M_PER_S,
+};
+
+/// A named cross-section (area and second moment; material from the model).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NamedSection {
+    /// Label.
+    pub name: String,
+    /// Area, m^2.
+    pub area_m2: f64,
+    /// Second moment of area, m^4.
+    pub second_moment_of_area_m4: f64,
+}
+
+/// The sweep file, as written.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepFile {
+    /// Forward speeds, km/h.
+    #[serde(default)]
+    pub speeds_kmh: Vec<f64>,
+    /// Pulse force for every case, N (overrides the model's table).
+    pub pulse_force_n: Option<f64>,
+    /// One-side boom lengths, m.
+    #[serde(default)]
+    pub lengths_m: Vec<f64>,
+    /// Fixed-end masses m2, kg.
+    #[serde(default)]
+    pub fixed_end_mass_kg: Vec<f64>,
+    /// Suspension stiffnesses k2, N/m.
+    #[serde(default)]
+    pub suspension_stiffness_n_per_m: Vec<f64>,
+    /// Suspension dampings c2, N s/m.
+    #[serde(default)]
+    pub suspension_damping_n_s_per_m: Vec<f64>,
+    /// Section names: "A", "B" (paper Table 2) or names of `custom_sections`.
+    #[serde(default)]
+    pub sections: Vec<String>,
+    /// Extra named sections.
+    #[serde(default)]
+    pub custom_sections: Vec<NamedSection>,
+}
+
+/// One case of a sweep, SI.
+#[derive(Debug, Clone)]
+pub struct Case {
+    /// Index in the product, from 0.
+    pub index: usize,
+    /// Speed, m/s.
+    pub speed: f64,
+    /// Pulse force, N.
+    pub pulse_force: f64,
+    /// Section label.
+    pub section: String,
+    /// The model of this case.
+    pub model: Model,
+}
+
+/// The validated sweep: the list of cases.
+#[derive(Debug, Clone)]
+pub struct SweepSpec {
+    /// Every case.
+    pub cases: Vec<Case>,
+}
+
+fn check_list(source: &str, field: &str, v: &[f64], rule_positive: bool) -> Result<(), InputError> {
+    for (i, &x) in v.iter().enumerate() {
+        let ok = x.is_finite() && if rule_positive { x > 0.0 } else { x >= 0.0 };
+        if !ok {
+            return Err(InputError::invalid(
+                source,
+                format!("{field}[{i}]"),
+                x,
+                if rule_positive {
+                    "must be a finite number > 0"
+                } else {
+                    "must be a finite number >= 0"
+                },
+            ));
+        }
+    }
+    Ok(())
+}
+
+impl SweepFile {
+    /// Reads a sweep file.
+    pub fn read(path: &Path) -> Result<Self, InputError> {
+        let text = std::fs::read_to_string(path).map_err(|source| InputError::Read {
+            file: path.to_path_buf(),
+            source,
+        })?;
+        toml::from_str(&text).map_err(|e| InputError::Parse {
+            file: path.display().to_string(),
+            message: e.to_string().trim_end().to_string(),
+        })
+    }
+
+    /// Expands the product over a base model; `source` names the sweep in errors.
+    pub fn expand(&self, base: &Model, source: &str) -> Result<SweepSpec, InputError> {
+        check_list(source, "speeds_kmh", &self.speeds_kmh, true)?;
+        check_list(source, "lengths_m", &self.lengths_m, true)?;
+        check_list(source, "fixed_end_mass_kg", &self.fixed_end_mass_kg, true)?;
+        check_list(
+            source,
+            "suspension_stiffness_n_per_m",
+            &self.suspension_stiffness_n_per_m,
+            true,
+        )?;
+        check_list(
+            source,
+            "suspension_damping_n_s_per_m",
+            &self.suspension_damping_n_s_per_m,
+            false,
+        )?;
+        if let Some(f) = self.pulse_force_n {
+            if !f.is_finite() {
+                return Err(InputError::invalid(
+                    source,
+                    "pulse_force_n",
+                    f,
+                    "must be a finite number",
+                ));
+            }
+        }
+        let or = |v: &[f64], d: f64| if v.is_empty() { vec![d] } else { v.to_vec() };
+        let speeds = or(
+            &self
+                .speeds_kmh
+                .iter()
+                .map(|v| v * KMH_TO_M_PER_S)
+                .collect::<Vec<_>>(),
+            base.default_speed,
+        );
+        let lengths = or(&self.lengths_m, base.boom.length);
+        let masses = or(&self.fixed_end_mass_kg, base.suspension.fixed_end_mass);
+        let stiffs = or(
+            &self.suspension_stiffness_n_per_m,
+            base.suspension.stiffness,
+        );
+        let damps = or(&self.suspension_damping_n_s_per_m, base.suspension.damping);
+        let sections = self.sections(base, source)?;
+        let mut cases = Vec::new();
+        for &speed in &speeds {
+            let pulse_force = match self.pulse_force_n {
+                Some(f) => f,
+                None => base.pulse_force_at(speed).map_err(|_| {
+                    InputError::invalid(
+                        source,
+                        "speeds_kmh",
+                        speed / KMH_TO_M_PER_S,
+                        "outside the model's pulse table: give pulse_force_n (--pulse-force)",
+                    )
+                })?,
+            };
+            for section in &sections {
+                for &length in &lengths {
+                    for &m2 in &masses {
+                        for &k2 in &stiffs {
+                            for &c2 in &damps {
+                                let mut model = base.clone();
+                                model.boom.length = length;
+                                model.boom.section.area = section.area_m2;
+                                model.boom.section.second_moment_of_area =
+                                    section.second_moment_of_area_m4;
+                                model.boom.section_name = section.name.clone();
+                                model.suspension.fixed_end_mass = m2;
+                                model.suspension.stiffness = k2;
+                                model.suspension.damping = c2;
+                                cases.push(Case {
+                                    index: cases.len(),
+                                    speed,
+                                    pulse_force,
+                                    section: section.name.clone(),
+                                    model,
+                                });
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        Ok(SweepSpec { cases })
+    }
+
+    fn sections(&self, base: &Model, source: &str) -> Result<Vec<NamedSection>, InputError> {
+        let own = NamedSection {
+            name: base.boom.section_name.clone(),
+            area_m2: base.boom.section.area,
+            second_moment_of_area_m4: base.boom.section.second_moment_of_area,
+        };
+        if self.sections.is_empty() {
+            return Ok(vec![own]);
+        }
+        let paper = |text: &str, name: &str| {
+            let m = parse_model(text, name).expect("embedded models are valid");
+            NamedSection {
+                name: m.boom.section_name.clone(),
+                area_m2: m.boom.section.area,
+                second_moment_of_area_m4: m.boom.section.second_moment_of_area,
+            }
+        };
+        let mut known = vec![
+            paper(DEFAULT_MODEL_TOML, "A"),
+            paper(DEFAULT_MODEL_TYPE_B_TOML, "B"),
+        ];
+        for (i, c) in self.custom_sections.iter().enumerate() {
+            for (field, v) in [
+                ("area_m2", c.area_m2),
+                ("second_moment_of_area_m4", c.second_moment_of_area_m4),
+            ] {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(InputError::invalid(
+                        source,
+                        format!("custom_sections[{i}].{field}"),
+                        v,
+                        "must be a finite number > 0",
+                    ));
+                }
+            }
+            known.push(c.clone());
+        }
+        self.sections
+            .iter()
+            .enumerate()
+            .map(|(i, name)| {
+                known
+                    .iter()
+                    .rev()
+                    .find(|s| &s.name == name)
+                    .cloned()
+                    .ok_or_else(|| {
+                        InputError::invalid(
+                            source,
+                            format!("sections[{i}]"),
+                            name,
+                            "unknown section: use A, B or a name from custom_sections",
+                        )
+                    })
+            })
+            .collect()
+    }
+}

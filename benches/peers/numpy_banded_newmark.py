@@ -1,0 +1,69 @@
+"""NumPy/SciPy peer: hand-written banded Newmark (average acceleration) on Hermite
+elements, effective matrix Cholesky-factored once (scipy.linalg.cholesky_banded), each step
+two banded triangular solves (cho_solve_banded) and banded products. Prints the solve time."""
+import sys, time
+import numpy as np
+from scipy.linalg import cholesky_banded, cho_solve_banded
+from common import *
+
+
+def element(h):
+    ei, m = E * I, RHO * AREA
+    k = ei / h**3 * np.array([[12, 6*h, -12, 6*h], [6*h, 4*h*h, -6*h, 2*h*h],
+                              [-12, -6*h, 12, -6*h], [6*h, 2*h*h, -6*h, 4*h*h]])
+    mm = m * h / 420 * np.array([[156, 22*h, 54, -13*h], [22*h, 4*h*h, 13*h, -3*h*h],
+                                 [54, 13*h, 156, -22*h], [-13*h, -3*h*h, -22*h, 4*h*h]])
+    return k, mm
+
+
+def to_upper_banded(a, u):
+    n = a.shape[0]
+    ab = np.zeros((u + 1, n))
+    for d in range(u + 1):
+        ab[u - d, d:] = np.diagonal(a, d)
+    return ab
+
+
+def banded_matvec(ab, u, x):
+    n = x.size
+    y = ab[u] * x
+    for d in range(1, u + 1):
+        y[:-d] += ab[u - d, d:] * x[d:]
+        y[d:] += ab[u - d, d:] * x[:-d]
+    return y
+
+
+def run(n_el):
+    h = LENGTH / n_el
+    n = 2 * n_el
+    k_e, m_e = element(h)
+    K = np.zeros((n + 2, n + 2)); M = np.zeros((n + 2, n + 2))
+    for e in range(n_el):
+        s = slice(2 * e, 2 * e + 4)
+        K[s, s] += k_e; M[s, s] += m_e
+    K, M = K[2:, 2:], M[2:, 2:]  # clamp the root
+    alpha, beta = rayleigh()
+    C = alpha * M + beta * K
+    u = 3
+    r = np.zeros(n); r[0::2] = 1.0
+    mr = M @ r
+    a0, a1 = 4 / DT**2, 2 / DT
+    keff = cholesky_banded(to_upper_banded(K + a0 * M + a1 * C, u))
+    mb, cb, kb = (to_upper_banded(x, u) for x in (M, C, K))
+    x = np.zeros(n); v = np.zeros(n); a = np.zeros(n)
+    t0 = time.perf_counter()
+    for step in range(STEPS):
+        f = -mr * accel((step + 1) * DT)
+        rhs = f + banded_matvec(mb, u, a0 * x + 4 / DT * v + a) + banded_matvec(cb, u, a1 * x + v)
+        x_new = cho_solve_banded((keff, False), rhs)
+        a_new = a0 * (x_new - x) - 4 / DT * v - a
+        v = v + DT / 2 * (a + a_new)
+        x, a = x_new, a_new
+    t1 = time.perf_counter()
+    return t1 - t0, x[-2]
+
+
+if __name__ == '__main__':
+    for n in [int(a) for a in sys.argv[1:]] or [40, 400]:
+        best = min(run(n)[0] for _ in range(3))
+        print(f'numpy_banded elements={n} solve_s={best:.4f}')

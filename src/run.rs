@@ -2,7 +2,9 @@
 //!
 //! This is what `boomdyn run` does, as a library call: choose the excitation (the paper's
 //! pulse at a speed, a force record or a base-acceleration record), solve the closed-form
-//! cascade on the output grid, and summarise.
+//! cascade on the output grid, and summarise. The cascade is solved by its exact recursion
+//! (the matrix exponential of one step), which equals the per-sample closed form to rounding
+//! (`tests/cascade_exact.rs`) at a fraction of its cost.
 
 use std::path::PathBuf;
 
@@ -173,7 +175,7 @@ pub fn run(model: &Model, request: &RunRequest) -> Result<RunResult, Error> {
         &excitation,
         request.dt,
         request.steps(),
-        PulseEvaluation::Direct,
+        PulseEvaluation::Recursion,
     )?;
     let closed_form = summarise(&response);
     let summary = Summary {

@@ -1,8 +1,8 @@
 //! Sweeps: the product of parameter lists, the structured fast stepper (exact, like the
 //! general recursion), and the `boomdyn sweep` command.
 
-use boomdyn::closed_form::{Cascade, CascadeParameters, PulseEvaluation};
-use boomdyn::excitation::{Excitation, RectangularPulse};
+use boomdyn::closed_form::{Cascade, CascadeParameters};
+use boomdyn::excitation::RectangularPulse;
 use boomdyn::model::load_model;
 use boomdyn::sweep::SweepFile;
 
@@ -22,14 +22,22 @@ fn structured_stepper_equals_the_general_recursion() {
             .pulse_response_on_grid(&pulse, 1e-3, 3000)
             .unwrap()
             .unwrap();
-        let general = cascade
-            .respond(
-                &Excitation::Pulse(pulse),
-                1e-3,
-                3000,
-                PulseEvaluation::Recursion,
-            )
+        // the general first-order-hold recursion over the dense propagator
+        let rows = cascade
+            .force_system()
+            .record_response(&pulse.to_record(3.0), 1e-3, 3000)
             .unwrap();
+        let col = |i: usize| rows.iter().map(|y| y[i]).collect::<Vec<f64>>();
+        // output rows of the force-driven system: y1, y2, y2'', tip_rel, tip_abs
+        let general = boomdyn::closed_form::CascadeResponse {
+            time: fast.time.clone(),
+            input: fast.input.clone(),
+            y1: Some(col(0)),
+            y2: col(1),
+            root_acceleration: col(2),
+            tip_rel: col(3),
+            tip_abs: col(4),
+        };
         let peak = general.tip_abs.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         for (signal, a, b) in [
             ("tip_abs", &fast.tip_abs, &general.tip_abs),

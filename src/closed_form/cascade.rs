@@ -86,7 +86,8 @@ pub struct CascadeResponse {
 pub enum PulseEvaluation {
     /// Each sample from the closed-form expression.
     Direct,
-    /// The exact first-order-hold recursion over the pulse as a record.
+    /// The exact recursion: the structured stepper when the pulse edges lie on the grid, the
+    /// first-order-hold recursion over the pulse as a record otherwise.
     Recursion,
 }
 
@@ -206,6 +207,9 @@ impl Cascade {
                     false,
                 ),
                 PulseEvaluation::Recursion => {
+                    if let Some(r) = self.pulse_response_on_grid(p, dt, steps)? {
+                        return Ok(r);
+                    }
                     let record = p.to_record(steps as f64 * dt);
                     (
                         self.force_system.record_response(&record, dt, steps)?,

@@ -24,6 +24,11 @@ pub struct Cli {
 pub enum Command {
     /// Drive the sprayer over the obstacle and report the boom tip's motion.
     Run(RunArgs),
+    /// Compare a measured boom-tip record with the closed-form simulation (the paper's
+    /// correlation and maximum relative error).
+    Compare(CompareArgs),
+    /// Identify the damping ratio and frequency of a free-decay record.
+    IdentifyDamping(IdentifyDampingArgs),
 }
 
 /// Output format of the summary on stdout.
@@ -105,4 +110,81 @@ impl RunArgs {
         boomdyn::run::validate_request(&r)?;
         Ok(r)
     }
+}
+
+/// `boomdyn compare`.
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    /// Measured absolute tip displacement: CSV `t,tip` (s, m), from static equilibrium,
+    /// upward positive. The simulation covers the record's time span.
+    #[arg(long, value_name = "FILE.csv")]
+    pub measured: PathBuf,
+    /// Model file (TOML); default: the embedded SWAN3WP-500, type A section.
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// Forward speed, km/h; default: the model's default speed.
+    #[arg(long, value_name = "KMH")]
+    pub speed: Option<f64>,
+    /// Number of cantilever modes kept; default: the model's.
+    #[arg(long, value_name = "N")]
+    pub modes: Option<usize>,
+    /// Output format on stdout.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+impl CompareArgs {
+    /// The validated run request: the model's pulse at the speed, over the measured span.
+    pub fn request(&self, model: &Model, measured_end: f64) -> Result<RunRequest, InputError> {
+        let mut r = RunRequest::defaults(model)?;
+        if let Some(v) = self.speed {
+            r.speed = v * KMH_TO_M_PER_S;
+        }
+        if let Some(n) = self.modes {
+            r.modes = n;
+        }
+        if measured_end.is_nan() || measured_end <= 0.0 {
+            return Err(InputError::invalid(
+                self.measured.display().to_string(),
+                "t",
+                measured_end,
+                "the measured record must extend beyond t = 0 s",
+            ));
+        }
+        r.duration = measured_end;
+        boomdyn::run::validate_request(&r)?;
+        Ok(r)
+    }
+}
+
+/// Damping identification method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DampingMethodArg {
+    /// Logarithmic decrement of the peaks (paper eq. 50).
+    LogDecrement,
+    /// Least-squares damped-sinusoid fit of every sample.
+    Fit,
+}
+
+impl From<DampingMethodArg> for boomdyn::metrics::DampingMethod {
+    fn from(m: DampingMethodArg) -> Self {
+        match m {
+            DampingMethodArg::LogDecrement => Self::LogDecrement,
+            DampingMethodArg::Fit => Self::Fit,
+        }
+    }
+}
+
+/// `boomdyn identify-damping`.
+#[derive(Debug, Args)]
+pub struct IdentifyDampingArgs {
+    /// Free decay: CSV `t,x` (s, and m or m/s^2: displacement or acceleration).
+    #[arg(value_name = "FILE.csv")]
+    pub record: PathBuf,
+    /// Identification method.
+    #[arg(long, value_enum, default_value_t = DampingMethodArg::Fit)]
+    pub method: DampingMethodArg,
+    /// Output format on stdout.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
 }

@@ -131,7 +131,7 @@ pub fn fit_damped_sinusoid(
         omega_d = -omega_d;
         c = -c;
     }
-    if !(sigma > 0.0) {
+    if sigma.is_nan() || sigma <= 0.0 {
         return Err(MetricsError::NotDecaying { decay_rate: sigma });
     }
     let omega = (sigma * sigma + omega_d * omega_d).sqrt();

@@ -120,7 +120,7 @@ impl MetricsError {
             other => Error::Input(InputError::Invalid {
                 source_name: file.display().to_string(),
                 field: column.to_string(),
-                value: "record".to_string(),
+                value: "(whole record)".to_string(),
                 rule: other.to_string(),
             }),
         }

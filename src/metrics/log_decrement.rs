@@ -182,7 +182,7 @@ pub fn identify_by_log_decrement(t: &[f64], x: &[f64]) -> Result<LogDecrement, M
         .collect();
     let decrement_per_half = -weighted_slope(&points);
     let logarithmic_decrement = 2.0 * decrement_per_half;
-    if !(logarithmic_decrement > 0.0) {
+    if logarithmic_decrement.is_nan() || logarithmic_decrement <= 0.0 {
         return Err(MetricsError::NotDecaying {
             decay_rate: logarithmic_decrement,
         });

@@ -128,15 +128,20 @@ pub fn speed(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
     })
 }
 
-/// The first two upward peaks (local maxima above 5 % of the largest |x|), in time order.
-fn first_two_peaks(x: &[f64]) -> (Option<f64>, Option<f64>) {
-    let floor = 0.05 * x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let peaks: Vec<f64> = (1..x.len() - 1)
-        .filter(|&k| x[k] > x[k - 1] && x[k] >= x[k + 1] && x[k] > floor)
-        .map(|k| x[k])
-        .take(2)
-        .collect();
-    (peaks.first().copied(), peaks.get(1).copied())
+/// Prominence threshold for the studies' peaks, as a fraction of the largest |x|.
+const PEAK_PROMINENCE_FRACTION: f64 = 0.05;
+
+fn largest_abs(x: &[f64]) -> f64 {
+    x.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+}
+
+/// The first two upward peaks (prominence above 5 % of the largest |x|), in time order.
+fn first_two_peaks(t: &[f64], x: &[f64]) -> (Option<f64>, Option<f64>) {
+    let peaks = crate::metrics::find_peaks(t, x, PEAK_PROMINENCE_FRACTION * largest_abs(x));
+    (
+        peaks.first().map(|p| p.value),
+        peaks.get(1).map(|p| p.value),
+    )
 }
 
 /// Length study: seven one-side lengths at 6 km/h, type A.
@@ -157,8 +162,8 @@ pub fn length(model: &Model, findings: &mut Findings) -> Result<Section, Error> 
         let r = cases::closed_form(&m, &e, MANY_MODES)?;
         let r1 = cases::closed_form(&m, &e, 1)?;
         let tm = TipMetrics::of(&r.time, &r.tip_abs);
-        let (p1, p2) = first_two_peaks(&r.tip_abs);
-        let (q1, q2) = first_two_peaks(&r1.tip_abs);
+        let (p1, p2) = first_two_peaks(&r.time, &r.tip_abs);
+        let (q1, q2) = first_two_peaks(&r1.time, &r1.tip_abs);
         let sag = m.boom.static_tip_sag();
         findings.length_peaks.push((l, p1, p2, sag));
         findings.length_peaks_one_mode.push((l, q1, q2, sag));
@@ -198,16 +203,12 @@ pub fn length(model: &Model, findings: &mut Findings) -> Result<Section, Error> 
     })
 }
 
-/// Decay rate (1/s) of the relative tip motion: least-squares slope of ln|peak| over the
-/// successive extrema of the boom's first-mode oscillation after the pulse.
+/// Decay rate (1/s) of the relative tip motion: least-squares slope of ln|extremum| over
+/// its peaks and valleys (prominence above 2 % of the largest |x|).
 fn decay_rate(t: &[f64], x: &[f64]) -> f64 {
-    let floor = 0.02 * x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let pts: Vec<(f64, f64)> = (1..x.len() - 1)
-        .filter(|&k| {
-            let a = x[k].abs();
-            a > x[k - 1].abs() && a >= x[k + 1].abs() && a > floor
-        })
-        .map(|k| (t[k], x[k].abs().ln()))
+    let pts: Vec<(f64, f64)> = crate::metrics::find_extrema(t, x, 0.02 * largest_abs(x))
+        .iter()
+        .map(|e| (e.time, e.value.abs().ln()))
         .collect();
     let n = pts.len() as f64;
     let (sx, sy) = pts.iter().fold((0.0, 0.0), |(a, b), p| (a + p.0, b + p.1));

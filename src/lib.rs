@@ -24,8 +24,10 @@
 #![warn(missing_docs)]
 
 pub mod closed_form;
+pub mod comparison;
 pub mod error;
 pub mod excitation;
+pub mod fe;
 pub mod metrics;
 pub mod model;
 pub mod output;

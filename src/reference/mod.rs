@@ -1,4 +1,8 @@
 //! Reference solutions for tests and benches: independent numerical integrations of the same
-//! equations, with no shared code path with the exact solvers they check.
+//! equations, with no shared code path with the exact solvers they check, and problems with
+//! exact answers.
 
+pub mod cantilever;
 pub mod rk4;
+
+pub use cantilever::UniformCantilever;

@@ -1,0 +1,115 @@
+//! The damped FE boom: the assembled clamped beam, its modes and its damping matrix, with
+//! the damping ratio that each mode ends up with (the paper's eq. 30-35 ratio `z_i` per mode).
+
+use serde::Serialize;
+
+use super::damping::{modal_damping_matrix, DampingModel, Rayleigh};
+use super::mesh::{BeamMesh, ClampedBeam};
+use super::modal::{beam_modes, BeamModes};
+use super::profile::SymmetricProfile;
+use crate::error::{Error, NumericalError};
+
+/// Largest number of elements accepted for a boom (the modal analysis is dense, O(n^3)).
+pub const MAX_ELEMENTS: usize = 1000;
+
+/// The FE boom with its damping.
+#[derive(Debug, Clone)]
+pub struct DampedBoom {
+    /// K, M and the rigid inertia load.
+    pub beam: ClampedBeam,
+    /// All modes of the mesh.
+    pub modes: BeamModes,
+    /// The damping model used.
+    pub damping_model: DampingModel,
+    /// Rayleigh coefficients (Rayleigh model only).
+    pub rayleigh: Option<Rayleigh>,
+    /// The damping matrix C.
+    pub damping: SymmetricProfile,
+    /// Resulting damping ratio of every FE mode, ascending frequency.
+    pub mode_damping_ratios: Vec<f64>,
+}
+
+/// A mode's frequency and damping ratio, as reported.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct ModeDamping {
+    /// Index from 1.
+    pub index: usize,
+    /// FE natural frequency, Hz.
+    pub frequency_hz: f64,
+    /// Damping ratio.
+    pub damping_ratio: f64,
+}
+
+impl DampedBoom {
+    /// Assembles the mesh, solves its modes and builds `C` for `damping_ratio` (the model's).
+    pub fn new(
+        mesh: BeamMesh,
+        damping_model: DampingModel,
+        damping_ratio: f64,
+    ) -> Result<Self, Error> {
+        if mesh.elements < 1 || mesh.elements > MAX_ELEMENTS {
+            return Err(crate::InputError::invalid(
+                "command line",
+                "--elements",
+                mesh.elements,
+                format!("the number of elements must be between 1 and {MAX_ELEMENTS}"),
+            )
+            .into());
+        }
+        let beam = mesh.assemble();
+        let modes = beam_modes(&beam)?;
+        let w = &modes.basis.angular_frequency;
+        damping_model.validate(w.len())?;
+        let (rayleigh, damping, ratios) = match damping_model {
+            DampingModel::Rayleigh {
+                first_mode,
+                second_mode,
+            } => {
+                let r = Rayleigh::fit(
+                    w[first_mode - 1],
+                    damping_ratio,
+                    w[second_mode - 1],
+                    damping_ratio,
+                );
+                let c = r.matrix(&beam.mass, &beam.stiffness);
+                let ratios = w.iter().map(|&wi| r.ratio_at(wi)).collect();
+                (Some(r), c, ratios)
+            }
+            DampingModel::Modal => {
+                let ratios = vec![damping_ratio; w.len()];
+                let c = modal_damping_matrix(&beam.mass, &modes.basis, &ratios);
+                (None, c, ratios)
+            }
+        };
+        if ratios.iter().any(|z: &f64| !z.is_finite() || *z < 0.0) {
+            return Err(NumericalError::NoConvergence {
+                what: "damping fit".into(),
+                detail: "a mode's damping ratio is negative or not finite".into(),
+            }
+            .into());
+        }
+        Ok(Self {
+            beam,
+            modes,
+            damping_model,
+            rayleigh,
+            damping,
+            mode_damping_ratios: ratios,
+        })
+    }
+
+    /// The first `count` modes with their ratios.
+    pub fn mode_damping(&self, count: usize) -> Vec<ModeDamping> {
+        self.modes
+            .modes
+            .iter()
+            .zip(&self.mode_damping_ratios)
+            .take(count)
+            .map(|(m, &z)| ModeDamping {
+                index: m.index,
+                frequency_hz: m.frequency_hz(),
+                damping_ratio: z,
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,262 @@
+//! Newmark average acceleration and HHT-alpha for `M u'' + C u' + K u = b s(t)`.
+//!
+//! HHT-alpha (Hilber, Hughes, Taylor 1977), `alpha` in `[-1/3, 0]`,
+//! `gamma = 1/2 - alpha`, `beta = (1 - alpha)^2 / 4`:
+//!
+//! `M a_{n+1} + (1 + alpha)(C v_{n+1} + K u_{n+1}) - alpha (C v_n + K u_n)
+//!  = b ((1 + alpha) s_{n+1} - alpha s_n)`,
+//! `u_{n+1} = u_n + dt v_n + dt^2 ((1/2 - beta) a_n + beta a_{n+1})`,
+//! `v_{n+1} = v_n + dt ((1 - gamma) a_n + gamma a_{n+1})`.
+//!
+//! `alpha = 0` is Newmark's average acceleration (trapezoidal rule): unconditionally stable,
+//! second order, no numerical damping, energy-conserving for undamped linear systems.
+//! `alpha < 0` damps the modes with `w dt >> 1` and leaves those with `w dt << 1` untouched.
+//!
+//! Solving for `a_{n+1}` gives the effective matrix `S = M + (1 + alpha) gamma dt C +
+//! (1 + alpha) beta dt^2 K`, constant for a fixed step: it is factorised once in
+//! [`NewmarkStepper::new`]; [`NewmarkStepper::step`] does two matrix-vector products and one
+//! factored solve, with no allocation.
+
+use serde::Serialize;
+
+use super::profile::ProfileCholesky;
+use super::system::{LinearDynamics, SampledInput};
+use crate::error::{InputError, NumericalError};
+
+/// Newmark/HHT parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct NewmarkParameters {
+    /// HHT alpha, in [-1/3, 0] (0: plain Newmark).
+    pub alpha: f64,
+    /// Newmark beta.
+    pub beta: f64,
+    /// Newmark gamma.
+    pub gamma: f64,
+}
+
+impl NewmarkParameters {
+    /// Average acceleration: `beta = 1/4`, `gamma = 1/2`.
+    pub fn average_acceleration() -> Self {
+        Self::hht(0.0).expect("alpha = 0 is valid")
+    }
+
+    /// HHT-alpha with `gamma = 1/2 - alpha`, `beta = (1 - alpha)^2 / 4`.
+    pub fn hht(alpha: f64) -> Result<Self, InputError> {
+        if !(-1.0 / 3.0..=0.0).contains(&alpha) {
+            return Err(InputError::invalid(
+                "command line",
+                "--hht-alpha",
+                alpha,
+                "HHT alpha must lie in [-1/3, 0]",
+            ));
+        }
+        Ok(Self {
+            alpha,
+            beta: 0.25 * (1.0 - alpha) * (1.0 - alpha),
+            gamma: 0.5 - alpha,
+        })
+    }
+}
+
+/// Default HHT alpha: damps modes with `w dt >~ 1` strongly, mode 1 at `w dt ~ 5e-3` by
+/// about 1e-8 per cycle.
+pub const DEFAULT_HHT_ALPHA: f64 = -0.1;
+
+/// The stepper: system, factorised effective matrix, state and preallocated buffers.
+#[derive(Debug, Clone)]
+pub struct NewmarkStepper {
+    system: LinearDynamics,
+    parameters: NewmarkParameters,
+    dt: f64,
+    effective: ProfileCholesky,
+    /// `M^-1 b`: the jump of the acceleration per unit jump of the input.
+    mass_inverse_load: Vec<f64>,
+    u: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    s: f64,
+    u_predicted: Vec<f64>,
+    v_predicted: Vec<f64>,
+    rhs: Vec<f64>,
+    step_index: usize,
+}
+
+impl NewmarkStepper {
+    /// Builds the stepper from rest (`u = v = 0`) with input `s0` (its right limit at t = 0):
+    /// factorises `S` once and `M` once (for the initial acceleration `M^-1 b s0`).
+    pub fn new(
+        system: LinearDynamics,
+        parameters: NewmarkParameters,
+        dt: f64,
+        s0: f64,
+    ) -> Result<Self, NumericalError> {
+        let n = system.dofs();
+        let p = parameters;
+        let mut s = system.mass.clone();
+        let cd = (1.0 + p.alpha) * p.gamma * dt;
+        let kd = (1.0 + p.alpha) * p.beta * dt * dt;
+        s = super::SymmetricProfile::combine(1.0, &s, cd, &system.damping);
+        s = super::SymmetricProfile::combine(1.0, &s, kd, &system.stiffness);
+        let effective = s.cholesky("Newmark effective matrix M + g dt C + b dt^2 K")?;
+        let mut mass_inverse_load = system.load.clone();
+        system
+            .mass
+            .cholesky("mass M")?
+            .solve_in_place(&mut mass_inverse_load);
+        let a = mass_inverse_load.iter().map(|x| x * s0).collect();
+        Ok(Self {
+            system,
+            parameters,
+            dt,
+            effective,
+            mass_inverse_load,
+            u: vec![0.0; n],
+            v: vec![0.0; n],
+            a,
+            s: s0,
+            u_predicted: vec![0.0; n],
+            v_predicted: vec![0.0; n],
+            rhs: vec![0.0; n],
+            step_index: 0,
+        })
+    }
+
+    /// Sets the state (displacement, velocity) and makes the acceleration consistent with
+    /// the current input: `a = M^-1 (b s - C v - K u)` (allocates: setup only).
+    pub fn set_state(&mut self, u: &[f64], v: &[f64]) -> Result<(), NumericalError> {
+        self.u.copy_from_slice(u);
+        self.v.copy_from_slice(v);
+        let sys = &self.system;
+        let mut r: Vec<f64> = sys.load.iter().map(|b| b * self.s).collect();
+        sys.damping.mul_vec_add(-1.0, v, &mut r);
+        sys.stiffness.mul_vec_add(-1.0, u, &mut r);
+        sys.mass.cholesky("mass M")?.solve_in_place(&mut r);
+        self.a = r;
+        Ok(())
+    }
+
+    /// Advances one step to `t + dt` with input `s_next` (the left limit at the new time).
+    /// No allocation.
+    pub fn step(&mut self, s_next: f64) {
+        let p = self.parameters;
+        let dt = self.dt;
+        let ap = 1.0 + p.alpha;
+        let cu = ap * dt * dt * (0.5 - p.beta);
+        let cv = ap * dt * (1.0 - p.gamma);
+        for i in 0..self.u.len() {
+            self.u_predicted[i] = self.u[i] + ap * dt * self.v[i] + cu * self.a[i];
+            self.v_predicted[i] = self.v[i] + cv * self.a[i];
+        }
+        let load = ap * s_next - p.alpha * self.s;
+        for (r, b) in self.rhs.iter_mut().zip(&self.system.load) {
+            *r = b * load;
+        }
+        self.system
+            .damping
+            .mul_vec_add(-1.0, &self.v_predicted, &mut self.rhs);
+        self.system
+            .stiffness
+            .mul_vec_add(-1.0, &self.u_predicted, &mut self.rhs);
+        self.effective.solve_in_place(&mut self.rhs);
+        let (b2, g) = (dt * dt * p.beta, dt * p.gamma);
+        let (b1, g1) = (dt * dt * (0.5 - p.beta), dt * (1.0 - p.gamma));
+        for i in 0..self.u.len() {
+            let a_new = self.rhs[i];
+            self.u[i] += dt * self.v[i] + b1 * self.a[i] + b2 * a_new;
+            self.v[i] += g1 * self.a[i] + g * a_new;
+            self.a[i] = a_new;
+        }
+        self.s = s_next;
+        self.step_index += 1;
+    }
+
+    /// Applies a jump `ds` of the input at the current time: the acceleration jumps by
+    /// `M^-1 b ds`, displacement and velocity are continuous. No allocation.
+    pub fn jump(&mut self, ds: f64) {
+        if ds != 0.0 {
+            for (a, m) in self.a.iter_mut().zip(&self.mass_inverse_load) {
+                *a += m * ds;
+            }
+            self.s += ds;
+        }
+    }
+
+    /// Displacements u.
+    pub fn displacement(&self) -> &[f64] {
+        &self.u
+    }
+
+    /// Velocities u'.
+    pub fn velocity(&self) -> &[f64] {
+        &self.v
+    }
+
+    /// Accelerations u''.
+    pub fn acceleration(&self) -> &[f64] {
+        &self.a
+    }
+
+    /// Time of the current state, s.
+    pub fn time(&self) -> f64 {
+        self.step_index as f64 * self.dt
+    }
+
+    /// Steps taken.
+    pub fn step_index(&self) -> usize {
+        self.step_index
+    }
+
+    /// The system being integrated.
+    pub fn system(&self) -> &LinearDynamics {
+        &self.system
+    }
+
+    /// Mechanical energy `v^T M v / 2 + u^T K u / 2`, J (allocates: diagnostics only).
+    pub fn energy(&self) -> f64 {
+        let n = self.u.len();
+        let mut mv = vec![0.0; n];
+        let mut ku = vec![0.0; n];
+        self.system.mass.mul_vec(&self.v, &mut mv);
+        self.system.stiffness.mul_vec(&self.u, &mut ku);
+        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+        0.5 * dot(&self.v, &mv) + 0.5 * dot(&self.u, &ku)
+    }
+}
+
+/// Largest |displacement| (m or rad) accepted before the solution counts as diverged.
+pub const DIVERGENCE_LIMIT: f64 = 1e6;
+
+/// Integrates from rest over the sampled input, calling `observe(k, stepper)` at every grid
+/// time (k = 0..=steps). `watch` is a DOF checked every step: a non-finite value or one
+/// beyond [`DIVERGENCE_LIMIT`] stops the run with the time and the step.
+pub fn integrate(
+    system: LinearDynamics,
+    parameters: NewmarkParameters,
+    input: &SampledInput,
+    watch: usize,
+    mut observe: impl FnMut(usize, &NewmarkStepper),
+) -> Result<(), NumericalError> {
+    let mut stepper = NewmarkStepper::new(system, parameters, input.dt, input.right[0])?;
+    observe(0, &stepper);
+    for k in 1..=input.steps() {
+        stepper.step(input.left[k]);
+        stepper.jump(input.right[k] - input.left[k]);
+        let x = stepper.displacement()[watch];
+        if !(x.is_finite() && x.abs() <= DIVERGENCE_LIMIT) {
+            return Err(NumericalError::Diverged {
+                time: stepper.time(),
+                step: k,
+                detail: format!("DOF {watch} = {x}"),
+            });
+        }
+        observe(k, &stepper);
+    }
+    if let Some(i) = stepper.displacement().iter().position(|x| !x.is_finite()) {
+        return Err(NumericalError::Diverged {
+            time: stepper.time(),
+            step: stepper.step_index(),
+            detail: format!("DOF {i} is not finite"),
+        });
+    }
+    Ok(())
+}

@@ -6,8 +6,9 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use boomdyn::excitation::PiecewiseLinear;
 use boomdyn::model::{Model, KMH_TO_M_PER_S};
-use boomdyn::run::{ExcitationRequest, RunRequest};
-use boomdyn::InputError;
+use boomdyn::fe::{Coupling, DampingModel, FeRequest, FrequencyTable, MassKind, Solver};
+use boomdyn::run::{ExcitationRequest, Method, RunRequest};
+use boomdyn::{Error, InputError};
 
 /// Dynamics of a boom sprayer crossing an obstacle: boom tip motion from the seed paper's
 /// closed-form cascade (Yan et al. 2021).
@@ -24,6 +25,93 @@ pub struct Cli {
 pub enum Command {
     /// Drive the sprayer over the obstacle and report the boom tip's motion.
     Run(RunArgs),
+    /// The boom's natural frequencies: FE beside the closed form, with relative errors.
+    Modes(ModesArgs),
+}
+
+/// Which models `run` solves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// The closed-form cascade (the paper's model, solved exactly).
+    ClosedForm,
+    /// The FE boom (the closed form is still computed for summary.json).
+    Fe,
+    /// Both, with their comparison in summary.json.
+    Both,
+}
+
+/// FE time integrator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SolverArg {
+    /// Newmark average acceleration, step = --dt.
+    Newmark,
+    /// HHT-alpha (see --hht-alpha), step = --dt.
+    Hht,
+    /// diffsol ESDIRK34, adaptive, rtol 1e-8 (output sampled every --dt).
+    Diffsol,
+}
+
+/// FE coupling.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum CouplingArg {
+    /// The paper's cascade: the suspension's root motion drives the boom.
+    OneWay,
+    /// One system: axle, suspension and both booms load each other.
+    Coupled,
+}
+
+/// FE damping model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DampingArg {
+    /// Rayleigh C = a M + b K at the model's ratio on two modes (see --rayleigh-modes).
+    Rayleigh,
+    /// The model's ratio on every mode.
+    Modal,
+}
+
+/// FE mass matrix.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MassArg {
+    /// Consistent mass.
+    Consistent,
+    /// HRZ-lumped diagonal mass.
+    Lumped,
+}
+
+impl MassArg {
+    fn kind(self) -> MassKind {
+        match self {
+            MassArg::Consistent => MassKind::Consistent,
+            MassArg::Lumped => MassKind::Lumped,
+        }
+    }
+}
+
+/// `boomdyn modes`.
+#[derive(Debug, Args)]
+pub struct ModesArgs {
+    /// Model file (TOML); default: the embedded SWAN3WP-500, type A section.
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// Number of FE elements.
+    #[arg(long, value_name = "N", default_value_t = boomdyn::fe::simulate::DEFAULT_ELEMENTS)]
+    pub elements: usize,
+    /// Number of modes listed.
+    #[arg(long, value_name = "N", default_value_t = 10)]
+    pub count: usize,
+    /// FE mass matrix.
+    #[arg(long, value_enum, default_value_t = MassArg::Consistent)]
+    pub mass: MassArg,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+impl ModesArgs {
+    /// The table of FE and closed-form frequencies.
+    pub fn table(&self, model: &Model) -> Result<FrequencyTable, Error> {
+        boomdyn::fe::frequency_table(model, self.elements, self.mass.kind(), self.count)
+    }
 }
 
 /// Output format of the summary on stdout.
@@ -69,9 +157,58 @@ pub struct RunArgs {
     /// Summary format on stdout.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
+    /// Which models to solve (default: closed-form only, the behaviour before the FE model).
+    #[arg(long, value_enum, default_value_t = MethodArg::ClosedForm)]
+    pub method: MethodArg,
+    /// FE time integrator.
+    #[arg(long, value_enum, default_value_t = SolverArg::Newmark)]
+    pub solver: SolverArg,
+    /// HHT alpha, in [-1/3, 0] (with --solver hht).
+    #[arg(long, value_name = "ALPHA", default_value_t = boomdyn::fe::newmark::DEFAULT_HHT_ALPHA, allow_negative_numbers = true)]
+    pub hht_alpha: f64,
+    /// FE elements per boom.
+    #[arg(long, value_name = "N", default_value_t = boomdyn::fe::simulate::DEFAULT_ELEMENTS)]
+    pub elements: usize,
+    /// FE coupling to the sprayer.
+    #[arg(long, value_enum, default_value_t = CouplingArg::OneWay)]
+    pub coupling: CouplingArg,
+    /// FE damping model (at the model's boom damping ratio).
+    #[arg(long, value_enum, default_value_t = DampingArg::Rayleigh)]
+    pub damping: DampingArg,
+    /// The two modes a Rayleigh fit matches, e.g. `1,2`.
+    #[arg(long, value_name = "I,J", value_delimiter = ',', num_args = 2, default_values_t = [1, 2])]
+    pub rayleigh_modes: Vec<usize>,
+    /// FE mass matrix.
+    #[arg(long, value_enum, default_value_t = MassArg::Consistent)]
+    pub mass: MassArg,
 }
 
 impl RunArgs {
+    fn fe_request(&self) -> FeRequest {
+        FeRequest {
+            elements: self.elements,
+            mass_kind: self.mass.kind(),
+            damping: match self.damping {
+                DampingArg::Rayleigh => DampingModel::Rayleigh {
+                    first_mode: self.rayleigh_modes[0],
+                    second_mode: self.rayleigh_modes[1],
+                },
+                DampingArg::Modal => DampingModel::Modal,
+            },
+            solver: match self.solver {
+                SolverArg::Newmark => Solver::Newmark,
+                SolverArg::Hht => Solver::Hht {
+                    alpha: self.hht_alpha,
+                },
+                SolverArg::Diffsol => Solver::diffsol(),
+            },
+            coupling: match self.coupling {
+                CouplingArg::OneWay => Coupling::OneWay,
+                CouplingArg::Coupled => Coupling::Coupled,
+            },
+        }
+    }
+
     /// The validated run request, with the model's defaults where an option is absent.
     pub fn request(&self, model: &Model) -> Result<RunRequest, InputError> {
         let mut r = RunRequest::defaults(model)?;
@@ -102,6 +239,12 @@ impl RunArgs {
                 force: self.pulse_force,
             }
         };
+        r.method = match self.method {
+            MethodArg::ClosedForm => Method::ClosedForm,
+            MethodArg::Fe => Method::Fe,
+            MethodArg::Both => Method::Both,
+        };
+        r.fe = self.fe_request();
         boomdyn::run::validate_request(&r)?;
         Ok(r)
     }

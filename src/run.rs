@@ -10,6 +10,7 @@ use crate::closed_form::{Cascade, CascadeParameters, CascadeResponse, PulseEvalu
 use crate::error::{Error, InputError};
 use crate::excitation::{Excitation, PiecewiseLinear, RectangularPulse};
 use crate::model::{self, Model, KMH_TO_M_PER_S};
+use crate::fe::{FeRequest, FeResponse};
 use crate::output::{ExcitationSummary, MethodSummary, Methods, ModeSummary, Summary, Table};
 
 /// The excitation a run asks for.
@@ -36,6 +37,18 @@ pub enum ExcitationRequest {
     },
 }
 
+/// Which models a run solves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Method {
+    /// The closed-form cascade only (the default).
+    #[default]
+    ClosedForm,
+    /// The FE model (the closed form is still computed: it drives the one-way FE model).
+    Fe,
+    /// Both, with their comparison.
+    Both,
+}
+
 /// A validated run request. Speeds in m/s, times in s.
 #[derive(Debug, Clone)]
 pub struct RunRequest {
@@ -49,6 +62,10 @@ pub struct RunRequest {
     pub dt: f64,
     /// Duration, s.
     pub duration: f64,
+    /// Which models to solve.
+    pub method: Method,
+    /// The FE model's set-up (used with `Method::Fe` or `Both`).
+    pub fe: FeRequest,
 }
 
 impl RunRequest {
@@ -60,6 +77,8 @@ impl RunRequest {
             modes: model.simulation.modes,
             dt: model.simulation.dt,
             duration: model.simulation.duration,
+            method: Method::ClosedForm,
+            fe: FeRequest::default(),
         })
     }
 
@@ -96,6 +115,28 @@ pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
             ));
         }
     }
+    let max_elements = crate::fe::boom::MAX_ELEMENTS;
+    if !(1..=max_elements).contains(&request.fe.elements) {
+        return Err(InputError::invalid(
+            src,
+            "--elements",
+            request.fe.elements,
+            format!("the number of elements must be between 1 and {max_elements}"),
+        ));
+    }
+    if let crate::fe::Solver::Hht { alpha } = request.fe.solver {
+        crate::fe::NewmarkParameters::hht(alpha)?;
+    }
+    if let crate::fe::DampingModel::Rayleigh { first_mode, second_mode } = request.fe.damping {
+        if first_mode == second_mode || first_mode == 0 || second_mode == 0 {
+            return Err(InputError::invalid(
+                src,
+                "--rayleigh-modes",
+                format!("{first_mode},{second_mode}"),
+                "two distinct mode indices >= 1",
+            ));
+        }
+    }
     if request.duration / request.dt > MAX_SAMPLES as f64 {
         return Err(InputError::invalid(
             src,
@@ -112,6 +153,10 @@ pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
 pub struct RunResult {
     /// The closed-form response.
     pub closed_form: CascadeResponse,
+    /// The FE response (`Method::Fe` or `Both`).
+    pub fe: Option<FeResponse>,
+    /// Which models the run solved.
+    pub method: Method,
     /// The summary.
     pub summary: Summary,
 }
@@ -176,6 +221,22 @@ pub fn run(model: &Model, request: &RunRequest) -> Result<RunResult, Error> {
         PulseEvaluation::Direct,
     )?;
     let closed_form = summarise(&response);
+    let fe = match request.method {
+        Method::ClosedForm => None,
+        Method::Fe | Method::Both => Some(crate::fe::simulate::simulate(
+            model,
+            &request.fe,
+            &excitation,
+            &response,
+            request.dt,
+            request.steps(),
+            request.modes,
+        )?),
+    };
+    let comparison = match (&fe, request.method) {
+        (Some(f), Method::Both) => Some(crate::comparison::compare(&response.tip_abs, &f.tip_abs)),
+        _ => None,
+    };
     let summary = Summary {
         model: model.name.clone(),
         model_source: model.source.clone(),
@@ -194,11 +255,20 @@ pub fn run(model: &Model, request: &RunRequest) -> Result<RunResult, Error> {
                 participation: m.participation,
             })
             .collect(),
-        methods: Methods { closed_form },
+        methods: Methods {
+            closed_form,
+            fe: fe.as_ref().map(|f| {
+                MethodSummary::from_histories(&f.time, &f.tip_abs, &f.tip_rel, f.y1.as_deref(), &f.y2)
+            }),
+        },
+        fe: fe.as_ref().map(|f| f.report.clone()),
+        comparison,
         assumptions: model.assumptions.clone(),
     };
     Ok(RunResult {
         closed_form: response,
+        fe,
+        method: request.method,
         summary,
     })
 }
@@ -208,18 +278,30 @@ pub fn summarise(r: &CascadeResponse) -> MethodSummary {
     MethodSummary::from_histories(&r.time, &r.tip_abs, &r.tip_rel, r.y1.as_deref(), &r.y2)
 }
 
-/// The `timeseries.csv` table of a run: `t, force|accel, y1, y2, tip_rel, tip_abs`.
+/// The `timeseries.csv` table of a run: `t, force|accel, y1, y2, tip_rel, tip_abs` of the
+/// method run; with `Method::Both`, each method's columns with its suffix (`y1_closed_form`,
+/// ..., `tip_abs_fe`).
 pub fn timeseries_table(result: &RunResult) -> Table {
     let r = &result.closed_form;
     let mut t = Table::new();
     t.push("t", r.time.clone());
     let input_name = if r.y1.is_some() { "force" } else { "accel" };
     t.push(input_name, r.input.clone());
-    if let Some(y1) = &r.y1 {
-        t.push("y1", y1.clone());
+    let mut push_method = |suffix: &str, y1: &Option<Vec<f64>>, y2: &[f64], rel: &[f64], abs: &[f64]| {
+        if let Some(y1) = y1 {
+            t.push(format!("y1{suffix}"), y1.clone());
+        }
+        t.push(format!("y2{suffix}"), y2.to_vec());
+        t.push(format!("tip_rel{suffix}"), rel.to_vec());
+        t.push(format!("tip_abs{suffix}"), abs.to_vec());
+    };
+    match (result.method, &result.fe) {
+        (Method::Fe, Some(f)) => push_method("", &f.y1, &f.y2, &f.tip_rel, &f.tip_abs),
+        (Method::Both, Some(f)) => {
+            push_method("_closed_form", &r.y1, &r.y2, &r.tip_rel, &r.tip_abs);
+            push_method("_fe", &f.y1, &f.y2, &f.tip_rel, &f.tip_abs);
+        }
+        _ => push_method("", &r.y1, &r.y2, &r.tip_rel, &r.tip_abs),
     }
-    t.push("y2", r.y2.clone());
-    t.push("tip_rel", r.tip_rel.clone());
-    t.push("tip_abs", r.tip_abs.clone());
     t
 }

@@ -13,6 +13,7 @@ pub mod boom;
 pub mod coupled;
 pub mod damping;
 pub mod element;
+pub mod frequency_table;
 pub mod guards;
 pub mod mesh;
 pub mod modal;
@@ -24,6 +25,7 @@ pub mod system;
 
 pub use damping::{DampingModel, Rayleigh};
 pub use element::MassKind;
+pub use frequency_table::{frequency_table, FrequencyRow, FrequencyTable};
 pub use mesh::{BeamMesh, ClampedBeam};
 pub use modal::{beam_modes, solve_modes, BeamMode, BeamModes, ModalBasis};
 pub use newmark::{NewmarkParameters, NewmarkStepper};

@@ -47,8 +47,12 @@ impl MethodSummary {
 /// Methods that produced a response.
 #[derive(Debug, Clone, Serialize)]
 pub struct Methods {
-    /// The closed-form cascade.
+    /// The closed-form cascade (always computed: it is the reference, and the one-way FE
+    /// model's driver).
     pub closed_form: MethodSummary,
+    /// The FE model (`--method fe|both`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fe: Option<MethodSummary>,
 }
 
 /// A retained cantilever mode, as reported.
@@ -102,6 +106,12 @@ pub struct Summary {
     pub modes: Vec<ModeSummary>,
     /// Per-method metrics.
     pub methods: Methods,
+    /// The FE model's set-up, modes, damping ratios and step warnings (`--method fe|both`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fe: Option<crate::fe::simulate::FeReport>,
+    /// FE against closed form, of `tip_abs` (`--method both`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub comparison: Option<crate::comparison::Comparison>,
     /// Values of the model that are assumptions.
     pub assumptions: Vec<Assumption>,
 }

@@ -76,6 +76,27 @@ pub fn format_text(s: &Summary) -> String {
         s.static_tip_sag_m
     );
     method_lines(&mut out, "closed form", &s.methods.closed_form);
+    if let (Some(fe), Some(report)) = (&s.methods.fe, &s.fe) {
+        let r = &report.request;
+        let label = format!(
+            "FE ({} elements, {:?}, {:?}, {} DOFs)",
+            r.elements, r.solver, r.coupling, report.dofs
+        );
+        method_lines(&mut out, &label, fe);
+        let ratios: Vec<String> = report
+            .modes
+            .iter()
+            .map(|m| format!("{}: {:.3} Hz z = {:.4}", m.index, m.frequency_hz, m.damping_ratio))
+            .collect();
+        let _ = writeln!(out, "    FE modes {}", ratios.join("; "));
+    }
+    if let Some(c) = &s.comparison {
+        let _ = writeln!(
+            out,
+            "  FE vs closed form (tip_abs): correlation {:.7}, max |diff| / peak {:.3e}, peak rel. error {:+.3e}",
+            c.correlation, c.max_abs_diff_over_peak, c.peak_rel_error
+        );
+    }
     if !s.assumptions.is_empty() {
         let names: Vec<&str> = s.assumptions.iter().map(|a| a.field.as_str()).collect();
         let _ = writeln!(out, "  assumed (not in the paper): {}", names.join(", "));

@@ -5,8 +5,8 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use boomdyn::excitation::PiecewiseLinear;
-use boomdyn::model::{Model, KMH_TO_M_PER_S};
 use boomdyn::fe::{Coupling, DampingModel, FeRequest, FrequencyTable, MassKind, Solver};
+use boomdyn::model::{Model, KMH_TO_M_PER_S};
 use boomdyn::run::{ExcitationRequest, Method, RunRequest};
 use boomdyn::{Error, InputError};
 

@@ -9,8 +9,8 @@ use std::path::PathBuf;
 use crate::closed_form::{Cascade, CascadeParameters, CascadeResponse, PulseEvaluation};
 use crate::error::{Error, InputError};
 use crate::excitation::{Excitation, PiecewiseLinear, RectangularPulse};
-use crate::model::{self, Model, KMH_TO_M_PER_S};
 use crate::fe::{FeRequest, FeResponse};
+use crate::model::{self, Model, KMH_TO_M_PER_S};
 use crate::output::{ExcitationSummary, MethodSummary, Methods, ModeSummary, Summary, Table};
 
 /// The excitation a run asks for.
@@ -127,7 +127,11 @@ pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
     if let crate::fe::Solver::Hht { alpha } = request.fe.solver {
         crate::fe::NewmarkParameters::hht(alpha)?;
     }
-    if let crate::fe::DampingModel::Rayleigh { first_mode, second_mode } = request.fe.damping {
+    if let crate::fe::DampingModel::Rayleigh {
+        first_mode,
+        second_mode,
+    } = request.fe.damping
+    {
         if first_mode == second_mode || first_mode == 0 || second_mode == 0 {
             return Err(InputError::invalid(
                 src,
@@ -258,7 +262,13 @@ pub fn run(model: &Model, request: &RunRequest) -> Result<RunResult, Error> {
         methods: Methods {
             closed_form,
             fe: fe.as_ref().map(|f| {
-                MethodSummary::from_histories(&f.time, &f.tip_abs, &f.tip_rel, f.y1.as_deref(), &f.y2)
+                MethodSummary::from_histories(
+                    &f.time,
+                    &f.tip_abs,
+                    &f.tip_rel,
+                    f.y1.as_deref(),
+                    &f.y2,
+                )
             }),
         },
         fe: fe.as_ref().map(|f| f.report.clone()),
@@ -287,14 +297,15 @@ pub fn timeseries_table(result: &RunResult) -> Table {
     t.push("t", r.time.clone());
     let input_name = if r.y1.is_some() { "force" } else { "accel" };
     t.push(input_name, r.input.clone());
-    let mut push_method = |suffix: &str, y1: &Option<Vec<f64>>, y2: &[f64], rel: &[f64], abs: &[f64]| {
-        if let Some(y1) = y1 {
-            t.push(format!("y1{suffix}"), y1.clone());
-        }
-        t.push(format!("y2{suffix}"), y2.to_vec());
-        t.push(format!("tip_rel{suffix}"), rel.to_vec());
-        t.push(format!("tip_abs{suffix}"), abs.to_vec());
-    };
+    let mut push_method =
+        |suffix: &str, y1: &Option<Vec<f64>>, y2: &[f64], rel: &[f64], abs: &[f64]| {
+            if let Some(y1) = y1 {
+                t.push(format!("y1{suffix}"), y1.clone());
+            }
+            t.push(format!("y2{suffix}"), y2.to_vec());
+            t.push(format!("tip_rel{suffix}"), rel.to_vec());
+            t.push(format!("tip_abs{suffix}"), abs.to_vec());
+        };
     match (result.method, &result.fe) {
         (Method::Fe, Some(f)) => push_method("", &f.y1, &f.y2, &f.tip_rel, &f.tip_abs),
         (Method::Both, Some(f)) => {

@@ -18,7 +18,10 @@ const MIN_ORDER: f64 = 3.5;
 
 fn cantilevers() -> Vec<(&'static str, UniformCantilever)> {
     let mut v = Vec::new();
-    for (name, text) in [("type A", DEFAULT_MODEL_TOML), ("type B", DEFAULT_MODEL_TYPE_B_TOML)] {
+    for (name, text) in [
+        ("type A", DEFAULT_MODEL_TOML),
+        ("type B", DEFAULT_MODEL_TYPE_B_TOML),
+    ] {
         let m = parse_model(text, name).unwrap();
         v.push((
             name,
@@ -50,8 +53,16 @@ fn frequencies_at_40_elements_match_the_closed_form() {
     for (name, beam) in cantilevers() {
         let e = relative_errors(&beam, 40);
         for (i, (&err, &limit)) in e.iter().zip(&LIMITS_AT_40).enumerate() {
-            assert!(err >= 0.0, "{name} mode {}: consistent mass converges from above", i + 1);
-            assert!(err <= limit, "{name} mode {}: rel. error {err:e} > {limit:e}", i + 1);
+            assert!(
+                err >= 0.0,
+                "{name} mode {}: consistent mass converges from above",
+                i + 1
+            );
+            assert!(
+                err <= limit,
+                "{name} mode {}: rel. error {err:e} > {limit:e}",
+                i + 1
+            );
         }
     }
 }

@@ -50,14 +50,24 @@ fn free_element_has_exactly_two_zero_energy_modes() {
         let k = element_stiffness(&s, h);
         let eig = k.symmetric_eigenvalues();
         let largest = eig.amax();
-        let zeros = eig.iter().filter(|l| l.abs() <= ZERO_EIGENVALUE * largest).count();
+        let zeros = eig
+            .iter()
+            .filter(|l| l.abs() <= ZERO_EIGENVALUE * largest)
+            .count();
         assert_eq!(zeros, 2, "h = {h}: eigenvalues {eig}");
-        assert!(eig.min() >= -ZERO_EIGENVALUE * largest, "no negative energy");
+        assert!(
+            eig.min() >= -ZERO_EIGENVALUE * largest,
+            "no negative energy"
+        );
         // and they are the rigid motions: translation, and rotation about the first node
         let translation = ElementVector::new(1.0, 0.0, 1.0, 0.0);
         let rotation = ElementVector::new(0.0, 1.0, h, 1.0);
         for r in [translation, rotation] {
-            assert!((k * r).amax() <= ROUNDING * largest * r.amax(), "h = {h}: k r = {}", k * r);
+            assert!(
+                (k * r).amax() <= ROUNDING * largest * r.amax(),
+                "h = {h}: k r = {}",
+                k * r
+            );
         }
     }
 }

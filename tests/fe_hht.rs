@@ -64,7 +64,10 @@ fn modal_energies(parameters: NewmarkParameters) -> (f64, f64) {
 #[test]
 fn hht_damps_the_highest_mode_but_not_mode_1() {
     let (r1, rh) = modal_energies(NewmarkParameters::hht(ALPHA).unwrap());
-    assert!(1.0 - rh >= HIGH_MODE_MIN_LOSS, "highest mode kept {rh:e} of its energy");
+    assert!(
+        1.0 - rh >= HIGH_MODE_MIN_LOSS,
+        "highest mode kept {rh:e} of its energy"
+    );
     assert!(1.0 - r1 <= MODE_1_MAX_LOSS, "mode 1 lost {:e}", 1.0 - r1);
     assert!(r1 <= 1.0 + NEWMARK_KEEPS, "HHT never adds energy: {r1}");
 }
@@ -72,6 +75,12 @@ fn hht_damps_the_highest_mode_but_not_mode_1() {
 #[test]
 fn newmark_damps_neither() {
     let (r1, rh) = modal_energies(NewmarkParameters::average_acceleration());
-    assert!((r1 - 1.0).abs() <= NEWMARK_KEEPS, "mode 1 energy ratio {r1}");
-    assert!((rh - 1.0).abs() <= NEWMARK_KEEPS, "highest mode energy ratio {rh}");
+    assert!(
+        (r1 - 1.0).abs() <= NEWMARK_KEEPS,
+        "mode 1 energy ratio {r1}"
+    );
+    assert!(
+        (rh - 1.0).abs() <= NEWMARK_KEEPS,
+        "highest mode energy ratio {rh}"
+    );
 }

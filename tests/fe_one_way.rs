@@ -48,6 +48,9 @@ fn one_way_fe_matches_the_closed_form_series() {
         let c = compare(&cf.tip_abs, &fe.tip_abs);
         println!("{speed_kmh} km/h: {c:?}");
         assert!(c.correlation >= MIN_CORRELATION, "{speed_kmh} km/h: {c:?}");
-        assert!(c.max_abs_diff_over_peak <= MAX_DIFF_OVER_PEAK, "{speed_kmh} km/h: {c:?}");
+        assert!(
+            c.max_abs_diff_over_peak <= MAX_DIFF_OVER_PEAK,
+            "{speed_kmh} km/h: {c:?}"
+        );
     }
 }

@@ -34,7 +34,10 @@ fn self_weight_gives_q_l4_over_8ei() {
         for n in [1, 4, 40] {
             let mesh = beam.mesh(n);
             let q = -beam.section.mass_per_length() * GRAVITY;
-            let u = mesh.assemble().static_deflection(&mesh.uniform_load(q)).unwrap();
+            let u = mesh
+                .assemble()
+                .static_deflection(&mesh.uniform_load(q))
+                .unwrap();
             let want = beam.tip_deflection_under_uniform_load(q);
             let got = u[mesh.tip_dof()];
             assert!(
@@ -44,7 +47,8 @@ fn self_weight_gives_q_l4_over_8ei() {
         }
     }
     // the paper's figure: 0.544 m (type A), 0.266 m (type B), PHYSICS.md
-    let sag = UniformCantilever::type_a()
-        .tip_deflection_under_uniform_load(UniformCantilever::type_a().section.mass_per_length() * GRAVITY);
+    let sag = UniformCantilever::type_a().tip_deflection_under_uniform_load(
+        UniformCantilever::type_a().section.mass_per_length() * GRAVITY,
+    );
     assert!((sag - 0.544).abs() < 5e-4, "{sag}");
 }

@@ -126,16 +126,14 @@ pub fn integrate_adaptive(
             |x: &[f64], _p: &[f64], t: f64, y: &mut [f64]| rhs_core(x, input(t), y),
             |_x: &[f64], _p: &[f64], _t: f64, v: &[f64], y: &mut [f64]| rhs_core(v, 0.0, y),
         )
-        .mass(
-            |v: &[f64], _p: &[f64], _t: f64, beta: f64, y: &mut [f64]| {
-                for i in 0..ns + n {
-                    y[i] = v[i] + beta * y[i];
-                }
-                let yv = &mut y[ns + n..];
-                yv.iter_mut().for_each(|x| *x *= beta);
-                system.mass.mul_vec_add(1.0, &v[ns + n..], yv);
-            },
-        )
+        .mass(|v: &[f64], _p: &[f64], _t: f64, beta: f64, y: &mut [f64]| {
+            for i in 0..ns + n {
+                y[i] = v[i] + beta * y[i];
+            }
+            let yv = &mut y[ns + n..];
+            yv.iter_mut().for_each(|x| *x *= beta);
+            system.mass.mul_vec_add(1.0, &v[ns + n..], yv);
+        })
         .init(|_p: &[f64], _t: f64, y: &mut [f64]| y.fill(0.0), nstates)
         .build();
     let mut problem = problem.map_err(|e| diffsol_error(0.0, 0, e))?;
@@ -150,7 +148,12 @@ pub fn integrate_adaptive(
         .collect();
     breaks.dedup();
     breaks.push(t_end);
-    segment.set((0.0, record.value_right(0.0), breaks[0], record.value_left(breaks[0])));
+    segment.set((
+        0.0,
+        record.value_right(0.0),
+        breaks[0],
+        record.value_left(breaks[0]),
+    ));
     let mut solver = problem
         .esdirk34::<FaerSparseLU<f64>>()
         .map_err(|e| diffsol_error(0.0, 0, e))?;

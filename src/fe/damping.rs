@@ -27,7 +27,10 @@ pub struct Rayleigh {
 impl Rayleigh {
     /// Fits `z(w_i) = z_i`, `z(w_j) = z_j` (angular frequencies in rad/s, distinct).
     pub fn fit(w_i: f64, z_i: f64, w_j: f64, z_j: f64) -> Self {
-        assert!(w_i > 0.0 && w_j > 0.0 && w_i != w_j, "need two distinct frequencies");
+        assert!(
+            w_i > 0.0 && w_j > 0.0 && w_i != w_j,
+            "need two distinct frequencies"
+        );
         let d = w_j * w_j - w_i * w_i;
         Self {
             mass_coefficient: 2.0 * w_i * w_j * (z_i * w_j - z_j * w_i) / d,
@@ -41,7 +44,11 @@ impl Rayleigh {
     }
 
     /// `C = a M + b K` (same profile as `M` and `K` when theirs agree).
-    pub fn matrix(&self, mass: &SymmetricProfile, stiffness: &SymmetricProfile) -> SymmetricProfile {
+    pub fn matrix(
+        &self,
+        mass: &SymmetricProfile,
+        stiffness: &SymmetricProfile,
+    ) -> SymmetricProfile {
         SymmetricProfile::combine(
             self.mass_coefficient,
             mass,
@@ -70,8 +77,8 @@ pub fn modal_damping_matrix(
         let g = 2.0 * ratios[k] * basis.angular_frequency[k];
         for i in 0..n {
             let gi = g * v[i];
-            for j in 0..=i {
-                c.add(i, j, gi * v[j]);
+            for (j, vj) in v.iter().enumerate().take(i + 1) {
+                c.add(i, j, gi * vj);
             }
         }
     }

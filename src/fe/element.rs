@@ -125,7 +125,10 @@ mod tests {
         for kind in [MassKind::Consistent, MassKind::Lumped] {
             let m = (r.transpose() * element_mass(&s, h, kind) * r)[0];
             let want = s.mass_per_length() * h;
-            assert!((m - want).abs() <= ROUNDING * want, "{kind:?}: {m} vs {want}");
+            assert!(
+                (m - want).abs() <= ROUNDING * want,
+                "{kind:?}: {m} vs {want}"
+            );
         }
     }
 

@@ -36,7 +36,7 @@ pub fn frequency_table(
     mass_kind: MassKind,
     count: usize,
 ) -> Result<FrequencyTable, Error> {
-    if elements < 1 || elements > super::boom::MAX_ELEMENTS {
+    if !(1..=super::boom::MAX_ELEMENTS).contains(&elements) {
         return Err(InputError::invalid(
             "command line",
             "--elements",
@@ -54,7 +54,10 @@ pub fn frequency_table(
             "command line",
             "--count",
             count,
-            format!("must be between 1 and {max} ({elements} elements have {} modes)", 2 * elements),
+            format!(
+                "must be between 1 and {max} ({elements} elements have {} modes)",
+                2 * elements
+            ),
         )
         .into());
     }

@@ -80,7 +80,7 @@ pub fn solve_modes(
     // mu ascending -> frequencies descending: walk backwards
     for k in (0..n).rev() {
         let mu = s[k];
-        if !(mu > 0.0) {
+        if mu.is_nan() || mu <= 0.0 {
             return Err(NumericalError::NotPositiveDefinite {
                 matrix: "mass M (reduced pencil)".into(),
                 index: k,
@@ -158,7 +158,11 @@ pub fn beam_modes(beam: &ClampedBeam) -> Result<BeamModes, NumericalError> {
         if (phi[tip] > 0.0) != want_positive {
             phi.iter_mut().for_each(|v| *v = -*v);
         }
-        let gamma: f64 = phi.iter().zip(&beam.rigid_inertia).map(|(a, b)| a * b).sum();
+        let gamma: f64 = phi
+            .iter()
+            .zip(&beam.rigid_inertia)
+            .map(|(a, b)| a * b)
+            .sum();
         participation.push(gamma);
         modes.push(BeamMode {
             index: k + 1,

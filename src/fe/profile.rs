@@ -179,6 +179,7 @@ impl ProfileCholesky {
         let mut inverse_diagonal = vec![0.0; n];
         for i in 0..n {
             let fi = l.first[i];
+            #[allow(clippy::needless_range_loop)] // j indexes rows of L, not one slice
             for j in fi..i {
                 let fj = l.first[j];
                 let k0 = fi.max(fj);
@@ -309,6 +310,9 @@ mod tests {
         a.add(1, 1, 1.0);
         a.add(2, 2, 1.0);
         let e = a.cholesky("K").unwrap_err();
-        assert!(matches!(e, NumericalError::NotPositiveDefinite { index: 1, .. }));
+        assert!(matches!(
+            e,
+            NumericalError::NotPositiveDefinite { index: 1, .. }
+        ));
     }
 }

@@ -182,7 +182,12 @@ pub fn simulate(
                     integrate(system, p, &input, tip, |_, s| {
                         tip_rel.push(s.displacement()[tip])
                     })?;
-                    (dofs, closed_form.y1.clone(), closed_form.y2.clone(), tip_rel)
+                    (
+                        dofs,
+                        closed_form.y1.clone(),
+                        closed_form.y2.clone(),
+                        tip_rel,
+                    )
                 }
                 (None, Solver::Diffsol { rtol }) => {
                     let force = force_record(excitation);

@@ -66,7 +66,13 @@ impl SampledInput {
         Self {
             dt,
             left: (0..=steps)
-                .map(|k| if k == 0 { 0.0 } else { record.value_left(snap(k)) })
+                .map(|k| {
+                    if k == 0 {
+                        0.0
+                    } else {
+                        record.value_left(snap(k))
+                    }
+                })
                 .collect(),
             right: (0..=steps).map(|k| record.value_right(snap(k))).collect(),
         }

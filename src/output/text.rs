@@ -86,7 +86,12 @@ pub fn format_text(s: &Summary) -> String {
         let ratios: Vec<String> = report
             .modes
             .iter()
-            .map(|m| format!("{}: {:.3} Hz z = {:.4}", m.index, m.frequency_hz, m.damping_ratio))
+            .map(|m| {
+                format!(
+                    "{}: {:.3} Hz z = {:.4}",
+                    m.index, m.frequency_hz, m.damping_ratio
+                )
+            })
             .collect();
         let _ = writeln!(out, "    FE modes {}", ratios.join("; "));
     }

@@ -25,6 +25,10 @@ const REFERENCE_TOLERANCE: f64 = 5e-4;
 const DT: f64 = 1e-4;
 const DURATION: f64 = 2.0;
 
+/// The diffsol comparison covers the first second (both tip peaks, at 0.27 and 0.38 s): the
+/// coupled system's dense suspension row makes each adaptive step about 8 times dearer.
+const REFERENCE_DURATION: f64 = 1.0;
+
 fn two_dof(p: &CascadeParameters, root_mass: f64) -> LinearSystem {
     let (m1, c1, k1) = (p.axle_mass, p.axle_damping, p.axle_stiffness);
     let (c2, k2) = (p.suspension_damping, p.suspension_stiffness);
@@ -56,8 +60,8 @@ fn pulse(model: &Model) -> (Excitation, RectangularPulse) {
     (Excitation::Pulse(p), p)
 }
 
-fn coupled(model: &Model, solver: Solver) -> boomdyn::fe::FeResponse {
-    let steps = (DURATION / DT).round() as usize;
+fn coupled(model: &Model, solver: Solver, duration: f64) -> boomdyn::fe::FeResponse {
+    let steps = (duration / DT).round() as usize;
     let (excitation, _) = pulse(model);
     let cf = Cascade::new(CascadeParameters::from_model(model, 1).unwrap())
         .respond(&excitation, DT, steps, PulseEvaluation::Recursion)
@@ -77,7 +81,7 @@ fn check_limit(model: &Model, root_mass: f64) {
     let exact = two_dof(&params, root_mass)
         .pulse_response(p.amplitude, p.duration, DT, steps)
         .unwrap();
-    let fe = coupled(model, Solver::Newmark);
+    let fe = coupled(model, Solver::Newmark, DURATION);
     let y1: Vec<f64> = exact.iter().map(|y| y[0]).collect();
     let y2: Vec<f64> = exact.iter().map(|y| y[1]).collect();
     let c1 = compare(&y1, fe.y1.as_ref().unwrap());
@@ -107,8 +111,8 @@ fn rigid_booms_add_their_mass_to_the_root() {
 #[test]
 fn coupled_newmark_matches_diffsol() {
     let model = load_model(None).unwrap();
-    let newmark = coupled(&model, Solver::Newmark);
-    let reference = coupled(&model, Solver::diffsol());
+    let newmark = coupled(&model, Solver::Newmark, REFERENCE_DURATION);
+    let reference = coupled(&model, Solver::diffsol(), REFERENCE_DURATION);
     let c = compare(&reference.tip_abs, &newmark.tip_abs);
     println!("coupled Newmark vs diffsol: {c:?}");
     assert!(c.max_abs_diff_over_peak <= REFERENCE_TOLERANCE, "{c:?}");

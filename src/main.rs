@@ -9,7 +9,8 @@ use clap::Parser;
 
 use boomdyn::Error;
 use cli::{
-    Cli, Command, CompareArgs, Format, IdentifyDampingArgs, RunArgs, SweepArgs, ValidateArgs,
+    Cli, Command, CompareArgs, Format, IdentifyDampingArgs, ModesArgs, RunArgs, SweepArgs,
+    ValidateArgs,
 };
 
 fn main() -> ExitCode {
@@ -20,6 +21,7 @@ fn main() -> ExitCode {
         Command::Sweep(args) => sweep(args),
         Command::Compare(args) => compare(args),
         Command::IdentifyDamping(args) => identify_damping(args),
+        Command::Modes(args) => modes(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -37,6 +39,11 @@ fn run(args: &RunArgs) -> Result<(), Error> {
     let model = boomdyn::model::load_model(args.model.as_deref())?;
     let request = args.request(&model)?;
     let result = boomdyn::run::run(&model, &request)?;
+    if let Some(report) = &result.summary.fe {
+        for w in &report.warnings {
+            eprintln!("warning: {w}");
+        }
+    }
     let json = serde_json::to_string_pretty(&result.summary).expect("summary serialises");
     if let Some(dir) = &args.out {
         let mut csv = Vec::new();
@@ -162,6 +169,31 @@ fn identify_damping(args: &IdentifyDampingArgs) -> Result<(), Error> {
             serde_json::to_string_pretty(&report).expect("report serialises")
         ),
         Format::Text => print!("{}", boomdyn::output::format_damping_text(&report)),
+    }
+    Ok(())
+}
+
+fn modes(args: &ModesArgs) -> Result<(), Error> {
+    let model = boomdyn::model::load_model(args.model.as_deref())?;
+    let table = args.table(&model)?;
+    match args.format {
+        Format::Json => println!(
+            "{}",
+            serde_json::to_string_pretty(&table).expect("table serialises")
+        ),
+        Format::Text => {
+            println!(
+                "{} ({}): {} elements",
+                model.name, model.source, args.elements
+            );
+            println!("mode  closed form Hz        FE Hz   rel. error");
+            for r in &table.modes {
+                println!(
+                    "{:>4}  {:>14.6}  {:>11.6}  {:>+11.3e}",
+                    r.index, r.closed_form_hz, r.fe_hz, r.rel_error
+                );
+            }
+        }
     }
     Ok(())
 }

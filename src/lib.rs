@@ -24,7 +24,6 @@
 #![warn(missing_docs)]
 
 pub mod closed_form;
-pub mod comparison;
 pub mod error;
 pub mod excitation;
 pub mod fe;

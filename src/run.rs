@@ -240,7 +240,7 @@ pub fn run(model: &Model, request: &RunRequest) -> Result<RunResult, Error> {
         )?),
     };
     let comparison = match (&fe, request.method) {
-        (Some(f), Method::Both) => Some(crate::comparison::compare(&response.tip_abs, &f.tip_abs)),
+        (Some(f), Method::Both) => Some(crate::metrics::agreement(&response.tip_abs, &f.tip_abs)),
         _ => None,
     };
     let summary = Summary {

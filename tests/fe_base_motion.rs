@@ -3,10 +3,10 @@
 //! response to the same record with the same per-mode damping.
 
 use boomdyn::closed_form::{Cascade, CascadeParameters, PulseEvaluation};
-use boomdyn::comparison::compare;
 use boomdyn::excitation::{Excitation, PiecewiseLinear};
 use boomdyn::fe::simulate::simulate;
 use boomdyn::fe::FeRequest;
+use boomdyn::metrics::agreement as compare;
 use boomdyn::model::load_model;
 
 /// Same limit as the pulse verification (issue 3).

@@ -8,10 +8,10 @@
 //! And, away from the limits, Newmark against the adaptive reference on the same system.
 
 use boomdyn::closed_form::{Cascade, CascadeParameters, LinearSystem, PulseEvaluation};
-use boomdyn::comparison::compare;
 use boomdyn::excitation::{Excitation, RectangularPulse};
 use boomdyn::fe::simulate::simulate;
 use boomdyn::fe::{Coupling, FeRequest, Solver};
+use boomdyn::metrics::agreement as compare;
 use boomdyn::model::{load_model, Model, KMH_TO_M_PER_S};
 use nalgebra::{DMatrix, DVector};
 

@@ -3,10 +3,10 @@
 //! stages itself, so it shares neither the integrator nor the sampled y2'' with Newmark.
 
 use boomdyn::closed_form::{Cascade, CascadeParameters, PulseEvaluation};
-use boomdyn::comparison::compare;
 use boomdyn::excitation::{Excitation, RectangularPulse};
 use boomdyn::fe::simulate::simulate;
 use boomdyn::fe::{FeRequest, Solver};
+use boomdyn::metrics::agreement as compare;
 use boomdyn::model::{load_model, KMH_TO_M_PER_S};
 
 /// Issue 3's limit on max |Newmark - diffsol| over the peak.

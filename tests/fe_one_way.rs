@@ -6,10 +6,10 @@
 //! O(dt^2) error, the sampled y2'' and the modes above 10 that the series drops.
 
 use boomdyn::closed_form::{Cascade, CascadeParameters, PulseEvaluation};
-use boomdyn::comparison::compare;
 use boomdyn::excitation::{Excitation, RectangularPulse};
 use boomdyn::fe::simulate::simulate;
 use boomdyn::fe::FeRequest;
+use boomdyn::metrics::agreement as compare;
 use boomdyn::model::{load_model, KMH_TO_M_PER_S};
 
 /// Issue 3's limits.

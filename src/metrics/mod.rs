@@ -4,6 +4,7 @@
 //! (logarithmic decrement, paper eq. 50, and a damped-sinusoid fit).
 
 mod abs_difference;
+mod agreement;
 mod comparison;
 mod correlation;
 mod damped_fit;
@@ -20,6 +21,7 @@ mod series;
 mod settling;
 
 pub use abs_difference::max_abs_diff_over_peak;
+pub use agreement::{agreement, Agreement};
 pub use comparison::{compare_aligned, compare_with_record, Comparison};
 pub use correlation::pearson_correlation;
 pub use damped_fit::{fit_damped_sinusoid, DampedSinusoidFit};

@@ -111,7 +111,7 @@ pub struct Summary {
     pub fe: Option<crate::fe::simulate::FeReport>,
     /// FE against closed form, of `tip_abs` (`--method both`).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub comparison: Option<crate::comparison::Comparison>,
+    pub comparison: Option<crate::metrics::Agreement>,
     /// Values of the model that are assumptions.
     pub assumptions: Vec<Assumption>,
 }

@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
+use boomdyn::chassis::CrossingConfig;
 use boomdyn::excitation::PiecewiseLinear;
 use boomdyn::model::{Model, KMH_TO_M_PER_S};
 use boomdyn::run::{ExcitationRequest, RunRequest};
@@ -24,6 +25,17 @@ pub struct Cli {
 pub enum Command {
     /// Drive the sprayer over the obstacle and report the boom tip's motion.
     Run(RunArgs),
+    /// Drive the rigid-body (rapier) sprayer over the obstacle and report the axle forces.
+    Obstacle(ObstacleArgs),
+}
+
+/// What drives `boomdyn run` when no record is given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ExcitationKind {
+    /// The paper's rectangular pulse (F0 from the model's table, t0 = length / speed).
+    Pulse,
+    /// The front-axle dynamic tyre force of the rapier chassis crossing the obstacle.
+    Rapier,
 }
 
 /// Output format of the summary on stdout.
@@ -54,6 +66,11 @@ pub struct RunArgs {
     /// Boom-root acceleration record driving the boom alone: CSV `t,accel` (s, m/s^2).
     #[arg(long, value_name = "FILE")]
     pub base_motion: Option<PathBuf>,
+    /// Force on the front axle when no record is given: the paper's pulse, or the rapier
+    /// chassis' front-axle tyre force at the run's speed.
+    #[arg(long, value_enum, default_value_t = ExcitationKind::Pulse,
+          conflicts_with_all = ["force", "base_motion", "pulse_force"])]
+    pub excitation: ExcitationKind,
     /// Number of cantilever modes kept; default: the model's (1, as the paper).
     #[arg(long, value_name = "N")]
     pub modes: Option<usize>,
@@ -104,5 +121,55 @@ impl RunArgs {
         };
         boomdyn::run::validate_request(&r)?;
         Ok(r)
+    }
+}
+
+/// `boomdyn obstacle`.
+#[derive(Debug, Args)]
+pub struct ObstacleArgs {
+    /// Model file (TOML); default: the embedded SWAN3WP-500, type A section.
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// Forward speed, km/h; default: the model's default speed.
+    #[arg(long, value_name = "KMH")]
+    pub speed: Option<f64>,
+    /// rapier time step, s; default 0.001.
+    #[arg(long, value_name = "S")]
+    pub dt: Option<f64>,
+    /// Simulated duration, s; default: until the rear wheels are past the block, plus 1.5 s.
+    #[arg(long, value_name = "S")]
+    pub duration: Option<f64>,
+    /// Folder for obstacle.csv and summary.json (created if needed).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Summary format on stdout.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+impl ObstacleArgs {
+    /// The validated crossing, with the defaults where an option is absent.
+    pub fn config(&self, model: &Model) -> Result<CrossingConfig, InputError> {
+        let speed = self
+            .speed
+            .map_or(model.default_speed, |v| v * KMH_TO_M_PER_S);
+        if !(speed.is_finite() && speed > 0.0) {
+            // checked before the default duration, which divides by it
+            return Err(InputError::invalid(
+                "command line",
+                "--speed",
+                speed / KMH_TO_M_PER_S,
+                "speed must be a finite number > 0 km/h",
+            ));
+        }
+        let mut c = CrossingConfig::defaults(model, speed);
+        if let Some(dt) = self.dt {
+            c.dt = dt;
+        }
+        if let Some(d) = self.duration {
+            c.duration = d;
+        }
+        c.validate()?;
+        Ok(c)
     }
 }

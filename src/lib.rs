@@ -23,6 +23,7 @@
 //! (Yan et al., Appl. Sci. 2021, 11, 10129) by equation number.
 #![warn(missing_docs)]
 
+pub mod chassis;
 pub mod closed_form;
 pub mod error;
 pub mod excitation;

@@ -8,12 +8,13 @@ use std::process::ExitCode;
 use clap::Parser;
 
 use boomdyn::Error;
-use cli::{Cli, Command, Format, RunArgs};
+use cli::{Cli, Command, ExcitationKind, Format, ObstacleArgs, RunArgs};
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Run(args) => run(args),
+        Command::Obstacle(args) => obstacle(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -29,7 +30,11 @@ fn main() -> ExitCode {
 
 fn run(args: &RunArgs) -> Result<(), Error> {
     let model = boomdyn::model::load_model(args.model.as_deref())?;
-    let request = args.request(&model)?;
+    let mut request = args.request(&model)?;
+    if args.excitation == ExcitationKind::Rapier {
+        request.excitation =
+            boomdyn::chassis::rapier_excitation(&model, request.speed, request.duration)?;
+    }
     let result = boomdyn::run::run(&model, &request)?;
     let json = serde_json::to_string_pretty(&result.summary).expect("summary serialises");
     if let Some(dir) = &args.out {
@@ -48,6 +53,35 @@ fn run(args: &RunArgs) -> Result<(), Error> {
     match args.format {
         Format::Json => println!("{json}"),
         Format::Text => print!("{}", boomdyn::output::format_text(&result.summary)),
+    }
+    Ok(())
+}
+
+fn obstacle(args: &ObstacleArgs) -> Result<(), Error> {
+    let model = boomdyn::model::load_model(args.model.as_deref())?;
+    let config = args.config(&model)?;
+    let crossing = boomdyn::chassis::run_crossing(&model, &config)?;
+    let json = serde_json::to_string_pretty(&crossing.summary).expect("summary serialises");
+    if let Some(dir) = &args.out {
+        let mut csv = Vec::new();
+        crossing
+            .table()
+            .write_csv(&mut csv)
+            .expect("writing to memory cannot fail");
+        boomdyn::output::write_outputs(
+            dir,
+            &[
+                ("obstacle.csv", csv),
+                ("summary.json", json.clone().into_bytes()),
+            ],
+        )?;
+    }
+    match args.format {
+        Format::Json => println!("{json}"),
+        Format::Text => print!(
+            "{}",
+            boomdyn::chassis::format_crossing_text(&crossing.summary)
+        ),
     }
     Ok(())
 }

@@ -27,6 +27,16 @@ pub enum ExcitationRequest {
         /// The record.
         record: PiecewiseLinear,
     },
+    /// The front-axle dynamic tyre force of the rapier chassis crossing the obstacle
+    /// ([`crate::chassis`]), built by [`crate::chassis::rapier_excitation`].
+    Rapier {
+        /// Forward speed of the crossing, m/s.
+        speed: f64,
+        /// rapier step, s.
+        dt: f64,
+        /// The dynamic force record, N.
+        record: PiecewiseLinear,
+    },
     /// A boom-root acceleration record (`t,accel`).
     BaseAcceleration {
         /// Where it was read from.
@@ -145,6 +155,16 @@ pub fn build_excitation(
         ExcitationRequest::ForceRecord { path, record } => (
             Excitation::Force(record.clone()),
             record_summary("force_record", path),
+        ),
+        ExcitationRequest::Rapier { speed, record, .. } => (
+            Excitation::Force(record.clone()),
+            ExcitationSummary {
+                kind: "rapier".into(),
+                speed_kmh: Some(speed / KMH_TO_M_PER_S),
+                pulse_force_n: None,
+                pulse_duration_s: None,
+                file: None,
+            },
         ),
         ExcitationRequest::BaseAcceleration { path, record } => (
             Excitation::BaseAcceleration(record.clone()),

@@ -57,7 +57,7 @@ pub fn format_text(s: &Summary) -> String {
                 out,
                 "  excitation: {} from {}",
                 e.kind,
-                e.file.as_deref().unwrap_or("?")
+                e.file.as_deref().unwrap_or("the rapier chassis crossing")
             );
         }
     }

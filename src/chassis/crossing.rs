@@ -1,0 +1,228 @@
+//! The driven crossing: the sprayer at constant speed over the block, sampled every step into
+//! the front- and rear-axle tyre force histories.
+//!
+//! The output force is the vertical component of the sum of an axle's two tyre forces (the
+//! force the road pushes the axle up with); its dynamic part is that less the axle's static
+//! load, the input the paper's eq. (1) takes as `F(t)`. The axle displacement is the mean hub
+//! height above its static height. Sample `k` is the state at `t = k dt` and the tyre force
+//! acting from it over the next step.
+
+use super::summary::{AxleSummary, CrossingSummary};
+use super::world::{ChassisWorld, WorldOptions};
+use crate::error::{Error, InputError};
+use crate::excitation::PiecewiseLinear;
+use crate::model::{self, Model, KMH_TO_M_PER_S};
+use crate::output::Table;
+use crate::run::ExcitationRequest;
+
+/// Default rapier step, s.
+///
+/// The fastest motion is the front axle's bounce on its tyres, `sqrt(k1 / m1)` = 34.9 rad/s
+/// (5.56 Hz; the wheels are rigid on the axles, so there is no wheel-hop mode): 1 ms is 180
+/// steps a period (symplectic Euler's phase error `(w dt)^2 / 24` ~ 5e-5). The climb over the
+/// block's edge, the shortest contact feature, lasts `sqrt(R^2 - (R - h)^2) / v` = 0.13 s at
+/// 8 km/h for R = 0.45 m: over a hundred steps. Halving it moves the peak force and impulse by
+/// well under 1 % (tests/chassis_convergence.rs).
+pub const DEFAULT_DT: f64 = 1e-3;
+
+/// Time added after the rear wheels leave the block for the bounce to decay, s: about four
+/// decay time constants `1 / (z1 w1)` = 0.36 s of the front axle.
+pub const SETTLE_TIME: f64 = 1.5;
+
+/// What to simulate. SI units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CrossingConfig {
+    /// Forward speed, m/s.
+    pub speed: f64,
+    /// rapier step, s.
+    pub dt: f64,
+    /// Simulated duration, s.
+    pub duration: f64,
+    /// `false` runs on flat ground (no block).
+    pub with_obstacle: bool,
+}
+
+impl CrossingConfig {
+    /// The default step and a duration covering both axles' crossings and their decay.
+    pub fn defaults(model: &Model, speed: f64) -> Self {
+        Self {
+            speed,
+            dt: DEFAULT_DT,
+            duration: default_duration(model, speed),
+            with_obstacle: true,
+        }
+    }
+
+    /// Number of steps (the samples are `k dt`, k = 0..=steps).
+    pub fn steps(&self) -> usize {
+        (self.duration / self.dt - 1e-9).ceil().max(1.0) as usize
+    }
+
+    /// Checks the numbers (named by CLI option).
+    pub fn validate(&self) -> Result<(), InputError> {
+        super::world::validate_options(&self.world_options())?;
+        model::check_duration("command line", "--duration", self.duration)?;
+        if self.duration / self.dt > crate::run::MAX_SAMPLES as f64 {
+            return Err(InputError::invalid(
+                "command line",
+                "--dt",
+                self.dt,
+                format!(
+                    "duration / dt must not exceed {} samples",
+                    crate::run::MAX_SAMPLES
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    fn world_options(&self) -> WorldOptions {
+        WorldOptions {
+            speed: self.speed,
+            dt: self.dt,
+            with_obstacle: self.with_obstacle,
+        }
+    }
+}
+
+/// Time for the rear wheels to clear the block plus [`SETTLE_TIME`], s.
+pub fn default_duration(model: &Model, speed: f64) -> f64 {
+    let r = model.chassis.wheel_radius;
+    let h = model.obstacle.height.min(r);
+    let climb = (r * r - (r - h) * (r - h)).sqrt();
+    (model.chassis.wheelbase + 2.0 * climb + model.obstacle.length) / speed + SETTLE_TIME
+}
+
+/// Force and displacement histories of one axle, sampled at the crossing's times. SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AxleHistory {
+    /// Static load (both tyres), N.
+    pub static_load: f64,
+    /// Vertical tyre force (both tyres), N.
+    pub force_total: Vec<f64>,
+    /// `force_total - static_load`, N.
+    pub force_dynamic: Vec<f64>,
+    /// Forward (x) tyre force (both tyres), N: negative while climbing.
+    pub force_longitudinal: Vec<f64>,
+    /// Mean hub height above its static height, m.
+    pub axle_y: Vec<f64>,
+}
+
+impl AxleHistory {
+    fn new(static_load: f64, capacity: usize) -> Self {
+        Self {
+            static_load,
+            force_total: Vec::with_capacity(capacity),
+            force_dynamic: Vec::with_capacity(capacity),
+            force_longitudinal: Vec::with_capacity(capacity),
+            axle_y: Vec::with_capacity(capacity),
+        }
+    }
+
+    fn push(&mut self, force: [f64; 2], y: f64) {
+        self.force_total.push(force[1]);
+        self.force_dynamic.push(force[1] - self.static_load);
+        self.force_longitudinal.push(force[0]);
+        self.axle_y.push(y);
+    }
+}
+
+/// A crossing's histories and summary.
+#[derive(Debug, Clone)]
+pub struct Crossing {
+    /// Sample times, s.
+    pub time: Vec<f64>,
+    /// Front axle.
+    pub front: AxleHistory,
+    /// Rear axle.
+    pub rear: AxleHistory,
+    /// Summary.
+    pub summary: CrossingSummary,
+}
+
+impl Crossing {
+    /// The `obstacle.csv` table: `t, force_total, force_dynamic, axle_y` of the front axle.
+    pub fn table(&self) -> Table {
+        let mut t = Table::new();
+        t.push("t", self.time.clone());
+        t.push("force_total", self.front.force_total.clone());
+        t.push("force_dynamic", self.front.force_dynamic.clone());
+        t.push("axle_y", self.front.axle_y.clone());
+        t
+    }
+
+    /// The front-axle dynamic force as a record (`t, force`) for the cascade.
+    pub fn front_dynamic_record(&self) -> PiecewiseLinear {
+        PiecewiseLinear::new(self.time.clone(), self.front.force_dynamic.clone())
+            .expect("sampled times increase and values are finite")
+    }
+}
+
+/// Runs the crossing.
+pub fn run_crossing(model: &Model, config: &CrossingConfig) -> Result<Crossing, Error> {
+    config.validate()?;
+    let mut world = ChassisWorld::new(model, &config.world_options())?;
+    let steps = config.steps();
+    let layout = *world.layout();
+    let mut time = Vec::with_capacity(steps + 1);
+    let mut front = AxleHistory::new(layout.front_static_load(), steps + 1);
+    let mut rear = AxleHistory::new(layout.rear_static_load(), steps + 1);
+    for k in 0..=steps {
+        let (yf, yr) = (
+            world.front_axle_displacement(),
+            world.rear_axle_displacement(),
+        );
+        let forces = if k < steps {
+            world.step()?
+        } else {
+            world.axle_forces()?
+        };
+        time.push(k as f64 * config.dt);
+        front.push(forces.front, yf);
+        rear.push(forces.rear, yr);
+    }
+    let summary = CrossingSummary {
+        model: model.name.clone(),
+        model_source: model.source.clone(),
+        speed_kmh: config.speed / KMH_TO_M_PER_S,
+        dt_s: config.dt,
+        duration_s: steps as f64 * config.dt,
+        with_obstacle: config.with_obstacle,
+        wheel_radius_m: model.chassis.wheel_radius,
+        obstacle_height_m: model.obstacle.height,
+        obstacle_length_m: model.obstacle.length,
+        geometric_contact_time_s: world.terrain().block.map(|b| {
+            let r = model.chassis.wheel_radius;
+            let climb = (r * r - (r - b.height).powi(2)).sqrt();
+            (2.0 * climb + b.length) / config.speed
+        }),
+        paper_pulse_duration_s: model.pulse_duration_at(config.speed),
+        front: AxleSummary::from_history(&time, &front),
+        rear: AxleSummary::from_history(&time, &rear),
+        assumptions: model.assumptions.clone(),
+    };
+    Ok(Crossing {
+        time,
+        front,
+        rear,
+        summary,
+    })
+}
+
+/// The run excitation of the rapier chassis: the front-axle dynamic force of a crossing at
+/// `speed` (m/s) over `duration` (s, plus one step so that the record covers the run's last
+/// sample), at the default step.
+pub fn rapier_excitation(
+    model: &Model,
+    speed: f64,
+    duration: f64,
+) -> Result<ExcitationRequest, Error> {
+    let mut config = CrossingConfig::defaults(model, speed);
+    config.duration = duration + config.dt;
+    let crossing = run_crossing(model, &config)?;
+    Ok(ExcitationRequest::Rapier {
+        speed,
+        dt: config.dt,
+        record: crossing.front_dynamic_record(),
+    })
+}

@@ -1,0 +1,25 @@
+//! The rigid-body chassis in rapier: the sprayer on compliant tyres drives over the obstacle,
+//! and the tyre force on the front axle replaces the paper's RecurDyn pulse (sec. 2.3).
+//!
+//! - [`layout`]: mass distribution (front load `m1 g`, pitch inertia `M1 a b`).
+//! - [`terrain`]: ground and step block, contacts of the undeformed tyre circle.
+//! - [`tyre`]: the radial spring-damper tyre law (paper's k1, c1 per wheel).
+//! - [`world`]: the rapier world and one step.
+//! - [`crossing`]: the driven crossing sampled into force histories.
+//! - [`summary`]: peak, impulse and duration per axle.
+
+pub mod crossing;
+pub mod layout;
+pub mod summary;
+pub mod terrain;
+pub mod tyre;
+pub mod world;
+
+pub use crossing::{
+    rapier_excitation, run_crossing, AxleHistory, Crossing, CrossingConfig, DEFAULT_DT,
+};
+pub use layout::MassLayout;
+pub use summary::{format_crossing_text, AxleSummary, CrossingSummary};
+pub use terrain::{StepBlock, Terrain, TerrainContact};
+pub use tyre::TyreLaw;
+pub use world::{AxleForces, ChassisWorld, WorldOptions};

@@ -7,7 +7,9 @@
 //!
 //! [`model`] (TOML file, validated once, SI) -> [`excitation`] (pulse, sampled force or base
 //! acceleration) -> [`closed_form`] (the seed paper's exact cascade) -> [`metrics`] (peaks,
-//! period, settling) -> [`output`] (CSV time series, JSON summary).
+//! period, settling) -> [`output`] (CSV time series, JSON summary). [`chassis`] drives a
+//! rigid-body (rapier) sprayer on compliant tyres over the obstacle; its front-axle tyre force
+//! can replace the paper's pulse.
 //!
 //! ```
 //! use boomdyn::{model, run};

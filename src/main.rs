@@ -9,8 +9,8 @@ use clap::Parser;
 
 use boomdyn::Error;
 use cli::{
-    Cli, Command, CompareArgs, Format, IdentifyDampingArgs, ModesArgs, RunArgs, SweepArgs,
-    ValidateArgs,
+    Cli, Command, CompareArgs, ExcitationKind, Format, IdentifyDampingArgs, ModesArgs,
+    ObstacleArgs, RunArgs, SweepArgs, ValidateArgs,
 };
 
 fn main() -> ExitCode {
@@ -22,6 +22,7 @@ fn main() -> ExitCode {
         Command::Compare(args) => compare(args),
         Command::IdentifyDamping(args) => identify_damping(args),
         Command::Modes(args) => modes(args),
+        Command::Obstacle(args) => obstacle(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -37,7 +38,11 @@ fn main() -> ExitCode {
 
 fn run(args: &RunArgs) -> Result<(), Error> {
     let model = boomdyn::model::load_model(args.model.as_deref())?;
-    let request = args.request(&model)?;
+    let mut request = args.request(&model)?;
+    if args.excitation == ExcitationKind::Rapier {
+        request.excitation =
+            boomdyn::chassis::rapier_excitation(&model, request.speed, request.duration)?;
+    }
     let result = boomdyn::run::run(&model, &request)?;
     if let Some(report) = &result.summary.fe {
         for w in &report.warnings {
@@ -194,6 +199,35 @@ fn modes(args: &ModesArgs) -> Result<(), Error> {
                 );
             }
         }
+    }
+    Ok(())
+}
+
+fn obstacle(args: &ObstacleArgs) -> Result<(), Error> {
+    let model = boomdyn::model::load_model(args.model.as_deref())?;
+    let config = args.config(&model)?;
+    let crossing = boomdyn::chassis::run_crossing(&model, &config)?;
+    let json = serde_json::to_string_pretty(&crossing.summary).expect("summary serialises");
+    if let Some(dir) = &args.out {
+        let mut csv = Vec::new();
+        crossing
+            .table()
+            .write_csv(&mut csv)
+            .expect("writing to memory cannot fail");
+        boomdyn::output::write_outputs(
+            dir,
+            &[
+                ("obstacle.csv", csv),
+                ("summary.json", json.clone().into_bytes()),
+            ],
+        )?;
+    }
+    match args.format {
+        Format::Json => println!("{json}"),
+        Format::Text => print!(
+            "{}",
+            boomdyn::chassis::format_crossing_text(&crossing.summary)
+        ),
     }
     Ok(())
 }

@@ -46,8 +46,11 @@ pub enum Command {
 pub enum ExcitationKind {
     /// The paper's rectangular pulse (F0 from the model's table, t0 = length / speed).
     Pulse,
-    /// The rapier chassis crossing the obstacle at the run's speed.
+    /// The rapier chassis crossing the obstacle at the run's speed: its road-equivalent
+    /// front-axle force F_dyn + k1 y1 + c1 y1', so the cascade's axle moves as rapier's.
     Rapier,
+    /// The rapier front-axle dynamic tyre force itself (passes through the tyre twice).
+    RapierTyreForce,
 }
 
 /// `boomdyn sweep`: lists on the command line extend those of the sweep file.

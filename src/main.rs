@@ -39,9 +39,14 @@ fn main() -> ExitCode {
 fn run(args: &RunArgs) -> Result<(), Error> {
     let model = boomdyn::model::load_model(args.model.as_deref())?;
     let mut request = args.request(&model)?;
-    if args.excitation == ExcitationKind::Rapier {
+    let rapier_input = match args.excitation {
+        ExcitationKind::Pulse => None,
+        ExcitationKind::Rapier => Some(boomdyn::chassis::RapierInput::RoadEquivalent),
+        ExcitationKind::RapierTyreForce => Some(boomdyn::chassis::RapierInput::TyreForce),
+    };
+    if let Some(input) = rapier_input {
         request.excitation =
-            boomdyn::chassis::rapier_excitation(&model, request.speed, request.duration)?;
+            boomdyn::chassis::rapier_excitation(&model, request.speed, request.duration, input)?;
     }
     let result = boomdyn::run::run(&model, &request)?;
     if let Some(report) = &result.summary.fe {

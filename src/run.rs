@@ -37,7 +37,9 @@ pub enum ExcitationRequest {
         speed: f64,
         /// rapier step, s.
         dt: f64,
-        /// The dynamic force record, N.
+        /// Which force of the crossing drives the cascade.
+        input: crate::chassis::RapierInput,
+        /// The force record, N.
         record: PiecewiseLinear,
     },
     /// A boom-root acceleration record (`t,accel`).
@@ -207,10 +209,18 @@ pub fn build_excitation(
             Excitation::Force(record.clone()),
             record_summary("force_record", path),
         ),
-        ExcitationRequest::Rapier { speed, record, .. } => (
+        ExcitationRequest::Rapier {
+            speed,
+            record,
+            input,
+            ..
+        } => (
             Excitation::Force(record.clone()),
             ExcitationSummary {
-                kind: "rapier".into(),
+                kind: match input {
+                    crate::chassis::RapierInput::RoadEquivalent => "rapier".into(),
+                    crate::chassis::RapierInput::TyreForce => "rapier_tyre_force".into(),
+                },
                 speed_kmh: Some(speed / KMH_TO_M_PER_S),
                 pulse_force_n: None,
                 pulse_duration_s: None,

@@ -151,9 +151,40 @@ impl Crossing {
         t
     }
 
-    /// The front-axle dynamic force as a record (`t, force`) for the cascade.
+    /// The front-axle dynamic tyre force as a record (`t, force`).
     pub fn front_dynamic_record(&self) -> PiecewiseLinear {
         PiecewiseLinear::new(self.time.clone(), self.front.force_dynamic.clone())
+            .expect("sampled times increase and values are finite")
+    }
+
+    /// The road-equivalent front-axle force `F_eq = F_dyn + k1 y1 + c1 y1'` as a record.
+    ///
+    /// The cascade's axle stage is `m1 y1'' + c1 y1' + k1 y1 = F` (paper eq. 1-3): its `F`
+    /// is the road's action *before* the tyre, `k1 r + c1 r'` for a road profile `r`, not the
+    /// force through the tyre. The tyre force already is the axle's response, `F_dyn =
+    /// m1 y1''` when the axle's motion is independent of the rear one (the chassis' pitch
+    /// inertia makes it so), so the force that makes the cascade's `y1` equal rapier's axle
+    /// motion is `F_dyn + k1 y1 + c1 y1'`, airborne phases included. `y1'` is the central
+    /// difference of the sampled axle height (second order; one-sided at the ends).
+    pub fn front_road_equivalent_record(&self, model: &Model) -> PiecewiseLinear {
+        let (k1, c1) = (model.sprayer.tyre_stiffness, model.sprayer.tyre_damping);
+        let (t, y) = (&self.time, &self.front.axle_y);
+        let n = y.len();
+        let rate = |k: usize| -> f64 {
+            if n < 3 {
+                0.0
+            } else if k == 0 {
+                (-3.0 * y[0] + 4.0 * y[1] - y[2]) / (t[2] - t[0])
+            } else if k == n - 1 {
+                (3.0 * y[n - 1] - 4.0 * y[n - 2] + y[n - 3]) / (t[n - 1] - t[n - 3])
+            } else {
+                (y[k + 1] - y[k - 1]) / (t[k + 1] - t[k - 1])
+            }
+        };
+        let force = (0..n)
+            .map(|k| self.front.force_dynamic[k] + k1 * y[k] + c1 * rate(k))
+            .collect();
+        PiecewiseLinear::new(t.clone(), force)
             .expect("sampled times increase and values are finite")
     }
 }
@@ -216,6 +247,7 @@ pub fn rapier_excitation(
     model: &Model,
     speed: f64,
     duration: f64,
+    input: RapierInput,
 ) -> Result<ExcitationRequest, Error> {
     let mut config = CrossingConfig::defaults(model, speed);
     config.duration = duration + config.dt;
@@ -223,6 +255,21 @@ pub fn rapier_excitation(
     Ok(ExcitationRequest::Rapier {
         speed,
         dt: config.dt,
-        record: crossing.front_dynamic_record(),
+        input,
+        record: match input {
+            RapierInput::RoadEquivalent => crossing.front_road_equivalent_record(model),
+            RapierInput::TyreForce => crossing.front_dynamic_record(),
+        },
     })
+}
+
+/// Which rapier force drives the cascade.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RapierInput {
+    /// `F_dyn + k1 y1 + c1 y1'`: the cascade's axle then moves as rapier's does
+    /// ([`Crossing::front_road_equivalent_record`]).
+    RoadEquivalent,
+    /// The dynamic tyre force itself, as PHYSICS.md words it (it passes the tyre twice).
+    TyreForce,
 }

@@ -16,7 +16,7 @@ pub mod tyre;
 pub mod world;
 
 pub use crossing::{
-    rapier_excitation, run_crossing, AxleHistory, Crossing, CrossingConfig, DEFAULT_DT,
+    rapier_excitation, run_crossing, AxleHistory, Crossing, CrossingConfig, RapierInput, DEFAULT_DT,
 };
 pub use layout::MassLayout;
 pub use summary::{format_crossing_text, AxleSummary, CrossingSummary};

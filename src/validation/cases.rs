@@ -1,10 +1,14 @@
-//! Running one validation case: a model at a speed, by each method that applies.
+//! Running one validation case: a model at a speed, by each method that applies, through the
+//! same library call as `boomdyn run`.
 
+use crate::chassis::{rapier_excitation, RapierInput};
 use crate::closed_form::{Cascade, CascadeParameters, CascadeResponse, PulseEvaluation};
 use crate::error::Error;
 use crate::excitation::{Excitation, RectangularPulse};
+use crate::fe::{Coupling, DampingModel, FeRequest, FeResponse, Solver};
 use crate::metrics;
 use crate::model::Model;
+use crate::run::{self, ExcitationRequest, Method, RunRequest, RunResult};
 
 /// Output step of the validation runs, s (the model default).
 pub const DT: f64 = 1e-3;
@@ -14,6 +18,15 @@ pub const DURATION: f64 = 5.0;
 pub const STEPS: usize = 5000;
 /// Modes of the converged closed-form series (the paper keeps 1).
 pub const MANY_MODES: usize = 10;
+
+/// What drives a case.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Drive {
+    /// The paper's pulse.
+    Pulse,
+    /// The rapier chassis crossing the obstacle (road-equivalent axle force).
+    Rapier,
+}
 
 /// The paper's pulse for a model at a speed (m/s).
 pub fn paper_pulse(model: &Model, speed: f64) -> Result<Excitation, Error> {
@@ -31,6 +44,57 @@ pub fn closed_form(
 ) -> Result<CascadeResponse, Error> {
     let cascade = Cascade::new(CascadeParameters::from_model(model, modes)?);
     Ok(cascade.respond(excitation, DT, STEPS, PulseEvaluation::Recursion)?)
+}
+
+/// The FE set-up of the report: 40 consistent elements, Newmark, one-way, Rayleigh at modes 1
+/// and 2 (the `boomdyn run` defaults), with the given overrides.
+pub fn fe_request(solver: Solver, coupling: Coupling, damping: DampingModel) -> FeRequest {
+    FeRequest {
+        solver,
+        coupling,
+        damping,
+        ..FeRequest::default()
+    }
+}
+
+/// Runs closed form (`modes`) and FE (`fe`) on one case, as `boomdyn run --method both`, on
+/// the report's grid.
+pub fn run_both(
+    model: &Model,
+    speed: f64,
+    drive: Drive,
+    modes: usize,
+    fe: FeRequest,
+) -> Result<(CascadeResponse, FeResponse), Error> {
+    run_both_at(model, speed, drive, modes, fe, DT)
+}
+
+/// [`run_both`] with output (and Newmark) step `dt` (s), over [`DURATION`].
+pub fn run_both_at(
+    model: &Model,
+    speed: f64,
+    drive: Drive,
+    modes: usize,
+    fe: FeRequest,
+    dt: f64,
+) -> Result<(CascadeResponse, FeResponse), Error> {
+    let mut request = RunRequest::defaults(model)?;
+    request.speed = speed;
+    request.modes = modes;
+    request.dt = dt;
+    request.duration = DURATION;
+    request.method = Method::Both;
+    request.fe = fe;
+    if drive == Drive::Rapier {
+        request.excitation =
+            rapier_excitation(model, speed, DURATION, RapierInput::RoadEquivalent)?;
+    } else {
+        request.excitation = ExcitationRequest::Pulse { force: None };
+    }
+    let RunResult {
+        closed_form, fe, ..
+    } = run::run(model, &request)?;
+    Ok((closed_form, fe.expect("Method::Both solves the FE model")))
 }
 
 /// Peaks and timing of a tip history, as the report tabulates them.

@@ -22,25 +22,44 @@ fn holds(b: bool) -> &'static str {
 pub fn claims(f: &Findings, static_sag_a: f64) -> String {
     let mut t = MdTable::new(&["paper's claim", "boomdyn computes", "verdict", "why"]);
     let s4 = f.speed.iter().find(|(v, _)| *v == 4.0).map(|(_, m)| *m);
-    if let Some(m) = s4 {
+    let c4 = f.speed_converged.iter().find(|r| r.0 == 4.0);
+    let r4 = f.rapier.iter().find(|r| r.0 == 4.0);
+    if let (Some(m), Some(c), Some(r)) = (s4, c4, r4) {
         t.row(vec![
             "model tip peak 0.638 m up at 4 km/h (measured 0.628 m)".into(),
-            format!("{} m up (closed form, 1 mode, m2 = 100 kg)", m4(m.up.0)),
+            format!(
+                "paper's pulse: {} m (closed form, 1 mode), {} m ({} modes), {} m (FE); rapier \
+                 crossing: {} m (1 mode), {} m (FE)",
+                m4(m.up.0),
+                m4(c.1.up.0),
+                super::cases::MANY_MODES,
+                m4(c.2.up.0),
+                m4(r.1.up.0),
+                m4(r.3.up.0)
+            ),
             holds((m.up.0 - 0.638).abs() < 0.1 * 0.638).into(),
             format!(
-                "the axle moves at most {} m under the pulse; over m2 = 25..800 kg the tip's \
-                 largest dynamic peak is {} m: 0.638 m is not a dynamic response about \
-                 equilibrium of this cascade",
+                "the pulse moves the axle at most {} m (over m2 = 25..800 kg the tip peaks at \
+                 most {} m), yet crossing a 0.1 m block must lift it about 0.1 m: the rapier \
+                 crossing lifts it {} m and brings the tip to the paper's order of magnitude. \
+                 The paper's pulse cannot produce its own tip figure",
                 m4(f.axle_peak_4kmh),
-                m4(f.root_mass.iter().fold(0.0f64, |a, r| a.max(r.1).max(-r.2)))
+                m4(f.root_mass.iter().fold(0.0f64, |a, r| a.max(r.1).max(-r.2))),
+                m4(r.4)
             ),
         ]);
         let downs: Vec<f64> = f.speed.iter().map(|(_, m)| m.down.0).collect();
         t.row(vec![
             "tip about 0.537 m down at all speeds (measured)".into(),
             format!(
-                "{} m down at 4/6/8 km/h; static self-weight sag {} m",
+                "pulse, 1 mode: {} m down at 4/6/8 km/h; rapier crossing, FE: {} m; static \
+                 self-weight sag {} m",
                 downs.iter().map(|d| m4(*d)).collect::<Vec<_>>().join(" / "),
+                f.rapier
+                    .iter()
+                    .map(|r| m4(r.3.down.0))
+                    .collect::<Vec<_>>()
+                    .join(" / "),
                 m4(static_sag_a)
             ),
             "does not hold".into(),
@@ -53,17 +72,26 @@ pub fn claims(f: &Findings, static_sag_a: f64) -> String {
         t.row(vec![
             "the tip returns to equilibrium within about 3-5 s".into(),
             format!(
-                "settles within 5 % of its peak after {} s at 4/6/8 km/h",
+                "settles within 5 % of its peak after {} s at 4/6/8 km/h (pulse, 1 mode), \
+                 {} s (rapier crossing, FE)",
                 f.speed
                     .iter()
                     .map(|(_, m)| m.settling.map_or("-".into(), |s| format!("{s:.2}")))
+                    .collect::<Vec<_>>()
+                    .join(" / "),
+                f.rapier
+                    .iter()
+                    .map(|r| r.3.settling.map_or("-".into(), |s| format!("{s:.2}")))
                     .collect::<Vec<_>>()
                     .join(" / ")
             ),
             holds(
                 f.speed
                     .iter()
-                    .all(|(_, m)| m.settling.is_some_and(|s| s <= 5.0)),
+                    .all(|(_, m)| m.settling.is_some_and(|s| s <= 5.0))
+                    && f.rapier
+                        .iter()
+                        .all(|r| r.3.settling.is_some_and(|s| s <= 5.0)),
             )
             .into(),
             format!(
@@ -73,19 +101,28 @@ pub fn claims(f: &Findings, static_sag_a: f64) -> String {
             ),
         ]);
     }
-    if f.speed.len() == 3 {
+    if f.speed.len() == 3 && f.rapier.len() == 3 {
         let up: Vec<f64> = f.speed.iter().map(|(_, m)| m.up.0).collect();
         let falls = up[0] > up[1] && up[1] > up[2];
         let most_first = (up[0] - up[1]) > (up[1] - up[2]);
+        let join = |v: &[f64]| v.iter().map(|u| m4(*u)).collect::<Vec<_>>().join(" / ");
+        let rapier_up: Vec<f64> = f.rapier.iter().map(|r| r.3.up.0).collect();
         t.row(vec![
             "amplitude falls as speed rises, most from 4 to 6 km/h".into(),
             format!(
-                "up peaks {} m",
-                up.iter().map(|u| m4(*u)).collect::<Vec<_>>().join(" / ")
+                "pulse, 1 mode: up peaks {} m at 4/6/8 km/h; rapier crossing, FE: {} m",
+                join(&up),
+                join(&rapier_up)
             ),
-            holds(falls && most_first).into(),
             format!(
-                "the pulse impulse F0 t0 falls with speed ({} N s)",
+                "{} for the pulse, {} for the rapier crossing",
+                holds(falls && most_first),
+                holds(rapier_up[0] > rapier_up[1] && rapier_up[1] > rapier_up[2])
+            ),
+            format!(
+                "the pulse impulse F0 t0 falls with speed ({} N s), so its response does; a \
+                 wheel climbing the block faster is thrown higher, so the crossing's response \
+                 grows with speed",
                 f.pulse_impulses
                     .iter()
                     .map(|i| format!("{i:.0}"))

@@ -119,12 +119,26 @@ impl LinePlot {
                 } else {
                     chart.draw_series(LineSeries::new(points, style))
                 };
+                let dashed = s.dashed;
                 drawn
                     .map_err(|e| e.to_string())?
                     .label(s.label.clone())
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
-                    });
+                    .legend(
+                        move |(x, y)| -> DynElement<'static, SVGBackend, (i32, i32)> {
+                            let ends = vec![(x, y), (x + 24, y)];
+                            if dashed {
+                                plotters::element::DashedPathElement::new(
+                                    ends,
+                                    6,
+                                    4,
+                                    color.stroke_width(3),
+                                )
+                                .into_dyn()
+                            } else {
+                                PathElement::new(ends, color.stroke_width(3)).into_dyn()
+                            }
+                        },
+                    );
             }
             chart
                 .configure_series_labels()

@@ -2,12 +2,12 @@
 //! (Figure 13), cross-section (Figure 14), and the sensitivity to the values the paper does
 //! not report.
 
-use super::cases::{self, TipMetrics, MANY_MODES};
+use super::cases::{self, Drive, TipMetrics, MANY_MODES};
 use super::markdown::{m4, opt_s3, s3, MdTable};
 use super::plot::{LinePlot, Series};
 use super::Section;
 use crate::error::Error;
-use crate::excitation::Excitation;
+use crate::fe::FeRequest;
 use crate::model::{parse_model, Model, DEFAULT_MODEL_TYPE_B_TOML, KMH_TO_M_PER_S};
 
 /// The paper's three speeds, km/h.
@@ -36,6 +36,12 @@ pub struct Findings {
     pub pulse_impulses: Vec<f64>,
     /// Modal decay rates z w of axle, suspension and boom mode 1, 1/s.
     pub decay_rates: [f64; 3],
+    /// Per speed, pulse: (speed, closed form 10 modes, FE).
+    pub speed_converged: Vec<(f64, TipMetrics, TipMetrics)>,
+    /// Per wheel radius: (R, front peak force N, tip up m).
+    pub wheel_radius: Vec<(f64, f64, f64)>,
+    /// Per speed, rapier: (speed, CF 1 mode, CF 10 modes, FE, largest |y1| m).
+    pub rapier: Vec<(f64, TipMetrics, TipMetrics, TipMetrics, f64)>,
 }
 
 fn metrics_row(label: String, m: &TipMetrics) -> Vec<String> {
@@ -60,10 +66,10 @@ const METRIC_HEADER: [&str; 7] = [
     "settles (s)",
 ];
 
-/// Speed study: 4, 6, 8 km/h, paper pulse, closed form (1 mode as the paper, and 10 modes).
+/// Speed study: 4, 6, 8 km/h; the paper's pulse and the rapier crossing; closed form (1 mode
+/// as the paper, and 10 modes) and FE (40 elements, Newmark, one-way).
 pub fn speed(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
     let mut table = MdTable::new(&METRIC_HEADER);
-    let mut series = Vec::new();
     let axle = crate::closed_form::Sdof::from_mck(
         model.sprayer.front_axle_mass,
         model.sprayer.tyre_damping,
@@ -85,46 +91,95 @@ pub fn speed(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
         suspension.damping_ratio * suspension.angular_frequency,
         boom1.damping_ratio * boom1.angular_frequency,
     ];
-    for (color, v) in SPEEDS_KMH.into_iter().enumerate() {
-        let e = cases::paper_pulse(model, v * KMH_TO_M_PER_S)?;
-        for (modes, dashed) in [(1, false), (MANY_MODES, true)] {
-            let r = cases::closed_form(model, &e, modes)?;
-            let m = TipMetrics::of(&r.time, &r.tip_abs);
-            if modes == 1 {
-                findings.speed.push((v, m));
-                if v == SPEEDS_KMH[0] {
-                    let y1 = r.y1.as_deref().unwrap_or(&[]);
-                    findings.axle_peak_4kmh = y1.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    let mut plots = Vec::new();
+    for drive in [Drive::Pulse, Drive::Rapier] {
+        let mut series = Vec::new();
+        for (color, v) in SPEEDS_KMH.into_iter().enumerate() {
+            let speed = v * KMH_TO_M_PER_S;
+            let (cf1, _) = cases::run_both(model, speed, drive, 1, FeRequest::default())?;
+            let (cf, fe) = cases::run_both(model, speed, drive, MANY_MODES, FeRequest::default())?;
+            let name = match drive {
+                Drive::Pulse => "pulse",
+                Drive::Rapier => "rapier",
+            };
+            let m1 = TipMetrics::of(&cf1.time, &cf1.tip_abs);
+            let m10 = TipMetrics::of(&cf.time, &cf.tip_abs);
+            let mfe = TipMetrics::of(&fe.time, &fe.tip_abs);
+            match drive {
+                Drive::Pulse => {
+                    findings.speed.push((v, m1));
+                    findings.speed_converged.push((v, m10, mfe));
+                    let y1 = cf1.y1.as_deref().unwrap_or(&[]);
+                    if v == SPEEDS_KMH[0] {
+                        findings.axle_peak_4kmh = largest_abs(y1);
+                    }
+                    findings
+                        .pulse_impulses
+                        .push(model.pulse_force_at(speed)? * model.pulse_duration_at(speed));
                 }
-                if let Excitation::Pulse(p) = &e {
-                    findings.pulse_impulses.push(p.amplitude * p.duration);
+                Drive::Rapier => {
+                    findings.rapier.push((
+                        v,
+                        m1,
+                        m10,
+                        mfe,
+                        largest_abs(cf1.y1.as_deref().unwrap_or(&[])),
+                    ));
                 }
             }
-            let label = format!("{v} km/h, closed form, {modes} mode(s)");
-            table.row(metrics_row(label.clone(), &m));
+            table.row(metrics_row(
+                format!("{v} km/h, {name}, closed form, 1 mode"),
+                &m1,
+            ));
+            table.row(metrics_row(
+                format!("{v} km/h, {name}, closed form, {MANY_MODES} modes"),
+                &m10,
+            ));
+            table.row(metrics_row(
+                format!("{v} km/h, {name}, FE, 40 elements"),
+                &mfe,
+            ));
             series.push(Series {
-                label,
-                x: r.time.clone(),
-                y: r.tip_abs.clone(),
-                dashed,
+                label: format!("{v} km/h, closed form, {MANY_MODES} modes"),
+                x: cf.time.clone(),
+                y: cf.tip_abs.clone(),
+                dashed: false,
+                color,
+            });
+            series.push(Series {
+                label: format!("{v} km/h, FE"),
+                x: fe.time.clone(),
+                y: fe.tip_abs.clone(),
+                dashed: true,
                 color,
             });
         }
+        let (file, what) = match drive {
+            Drive::Pulse => ("speed.svg", "paper's pulse"),
+            Drive::Rapier => ("speed_rapier.svg", "rapier crossing"),
+        };
+        plots.push((
+            file.to_string(),
+            LinePlot {
+                title: format!("Absolute tip vs speed (paper Figure 12), {what}, type A, L = 5 m"),
+                x_label: "time t (s)".into(),
+                y_label: "tip displacement y2 + w(L) (m)".into(),
+                series,
+            },
+        ));
     }
-    let plot = LinePlot {
-        title: "Absolute tip displacement vs speed (paper Figure 12), type A, L = 5 m".into(),
-        x_label: "time t (s)".into(),
-        y_label: "tip displacement y2 + w(L) (m)".into(),
-        series,
-    };
     Ok(Section {
         markdown: format!(
-            "## Speed (paper Figure 12)\n\nThe paper's pulse (F0 = 4800, 5200, 6320 N for \
-             t0 = 0.1 m / speed) drives the cascade. Tip displacement is absolute (root + \
-             deflection), from static equilibrium.\n\n![speed study](speed.svg)\n\n{}\n",
+            "## Speed (paper Figure 12)\n\nTwo excitations: the paper's pulse (F0 = 4800, \
+             5200, 6320 N for t0 = 0.1 m / speed) and the rapier chassis crossing the 0.1 x \
+             0.1 m block (its road-equivalent front-axle force F_dyn + k1 y1 + c1 y1', see \
+             `boomdyn obstacle`). Tip displacement is absolute (root + deflection), from static \
+             equilibrium. FE: 40 elements, Newmark, dt = 1 ms, one-way, Rayleigh 0.12 at modes \
+             1 and 2 (the `boomdyn run` defaults); closed form at 0.12 on every mode.\n\n\
+             ![speed study, pulse](speed.svg)\n\n![speed study, rapier](speed_rapier.svg)\n\n{}\n",
             table.render()
         ),
-        plots: vec![("speed.svg".into(), plot)],
+        plots,
     })
 }
 
@@ -151,6 +206,7 @@ pub fn length(model: &Model, findings: &mut Findings) -> Result<Section, Error> 
     header.extend([
         "1st / 2nd peak, 1 mode (m)",
         "1st / 2nd peak (m)",
+        "FE up / down (m)",
         "f1 (Hz)",
         "static sag (m)",
     ]);
@@ -159,8 +215,15 @@ pub fn length(model: &Model, findings: &mut Findings) -> Result<Section, Error> 
     let opt_m4 = |p: Option<f64>| p.map_or_else(|| "-".to_string(), m4);
     for l in LENGTHS_M {
         let m = cases::variant(model, |m| m.boom.length = l);
-        let r = cases::closed_form(&m, &e, MANY_MODES)?;
+        let (r, fe) = cases::run_both(
+            &m,
+            6.0 * KMH_TO_M_PER_S,
+            Drive::Pulse,
+            MANY_MODES,
+            FeRequest::default(),
+        )?;
         let r1 = cases::closed_form(&m, &e, 1)?;
+        let tfe = TipMetrics::of(&fe.time, &fe.tip_abs);
         let tm = TipMetrics::of(&r.time, &r.tip_abs);
         let (p1, p2) = first_two_peaks(&r.time, &r.tip_abs);
         let (q1, q2) = first_two_peaks(&r1.time, &r1.tip_abs);
@@ -173,16 +236,25 @@ pub fn length(model: &Model, findings: &mut Findings) -> Result<Section, Error> 
         row.extend([
             format!("{} / {}", opt_m4(q1), opt_m4(q2)),
             format!("{} / {}", opt_m4(p1), opt_m4(p2)),
+            format!("{} / {}", m4(tfe.up.0), m4(tfe.down.0)),
             format!("{f1:.4}"),
             m4(sag),
         ]);
         table.row(row);
+        let color = series.len() / 2;
         series.push(Series {
             label: format!("L = {l} m"),
             x: r.time,
             y: r.tip_abs,
             dashed: false,
-            color: series.len(),
+            color,
+        });
+        series.push(Series {
+            label: format!("L = {l} m, FE"),
+            x: fe.time,
+            y: fe.tip_abs,
+            dashed: true,
+            color,
         });
     }
     let plot = LinePlot {
@@ -194,8 +266,8 @@ pub fn length(model: &Model, findings: &mut Findings) -> Result<Section, Error> 
     Ok(Section {
         markdown: format!(
             "## Boom length (paper Figure 13)\n\nType A section, 6 km/h, closed form with \
-             {MANY_MODES} modes (curves and metrics) and with 1 mode as the paper (peaks \
-             column). The static self-weight sag rho A g L^4 / (8 E I) is listed \
+             {MANY_MODES} modes (solid curves and metrics), FE (dashed), and 1 mode as the \
+             paper (peaks column). The static self-weight sag rho A g L^4 / (8 E I) is listed \
              apart: the dynamics are about static equilibrium.\n\n![length study](length.svg)\n\n{}\n",
             table.render()
         ),
@@ -223,12 +295,24 @@ fn decay_rate(t: &[f64], x: &[f64]) -> f64 {
 pub fn section(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
     let b = parse_model(DEFAULT_MODEL_TYPE_B_TOML, "<embedded type B model>")?;
     let mut header = METRIC_HEADER.to_vec();
-    header.extend(["f1 (Hz)", "decay rate (1/s)"]);
+    header.extend([
+        "FE up / down (m)",
+        "f1 (Hz)",
+        "decay rate (1/s)",
+        "FE decay rate (1/s)",
+    ]);
     let mut table = MdTable::new(&header);
     let mut series = Vec::new();
     for m in [model, &b] {
-        let e = cases::paper_pulse(m, 6.0 * KMH_TO_M_PER_S)?;
-        let r = cases::closed_form(m, &e, MANY_MODES)?;
+        let (r, fe) = cases::run_both(
+            m,
+            6.0 * KMH_TO_M_PER_S,
+            Drive::Pulse,
+            MANY_MODES,
+            FeRequest::default(),
+        )?;
+        let tfe = TipMetrics::of(&fe.time, &fe.tip_abs);
+        let fe_rate = decay_rate(&fe.time, &fe.tip_rel);
         let tm = TipMetrics::of(&r.time, &r.tip_abs);
         let rate = decay_rate(&r.time, &r.tip_rel);
         let name = format!("type {}", m.boom.section_name);
@@ -246,14 +330,27 @@ pub fn section(model: &Model, findings: &mut Findings) -> Result<Section, Error>
             mode1.damping_ratio * mode1.angular_frequency,
         ));
         let mut row = metrics_row(name.clone(), &tm);
-        row.extend([format!("{f1:.4}"), format!("{rate:.3}")]);
+        row.extend([
+            format!("{} / {}", m4(tfe.up.0), m4(tfe.down.0)),
+            format!("{f1:.4}"),
+            format!("{rate:.3}"),
+            format!("{fe_rate:.3}"),
+        ]);
         table.row(row);
+        let color = series.len() / 2;
         series.push(Series {
-            label: name,
+            label: name.clone(),
             x: r.time,
             y: r.tip_abs,
             dashed: false,
-            color: series.len(),
+            color,
+        });
+        series.push(Series {
+            label: format!("{name}, FE"),
+            x: fe.time,
+            y: fe.tip_abs,
+            dashed: true,
+            color,
         });
     }
     let plot = LinePlot {
@@ -265,7 +362,7 @@ pub fn section(model: &Model, findings: &mut Findings) -> Result<Section, Error>
     Ok(Section {
         markdown: format!(
             "## Cross-section (paper Figure 14)\n\nL = 5 m, 6 km/h, closed form with \
-             {MANY_MODES} modes, both at the same modal damping ratio. The decay rate is the \
+             {MANY_MODES} modes (solid) and FE (dashed), both at the same modal damping ratio. The decay rate is the \
              least-squares slope of ln|extremum| of the tip deflection relative to the root: \
              for one dominant mode it is z w1.\n\n![section study](section.svg)\n\n{}\n",
             table.render()
@@ -278,16 +375,21 @@ pub fn section(model: &Model, findings: &mut Findings) -> Result<Section, Error>
 pub fn root_mass(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
     let e = cases::paper_pulse(model, 4.0 * KMH_TO_M_PER_S)?;
     let mut header = METRIC_HEADER.to_vec();
-    header.extend(["suspension f (Hz)"]);
+    let ten_modes = format!("up / down, {MANY_MODES} modes (m)");
+    header.extend([ten_modes.as_str(), "suspension f (Hz)"]);
     let mut table = MdTable::new(&header);
     let mut series = Vec::new();
     for m2 in ROOT_MASSES_KG {
         let m = cases::variant(model, |m| m.suspension.fixed_end_mass = m2);
         let r = cases::closed_form(&m, &e, 1)?;
+        let r10 = cases::closed_form(&m, &e, MANY_MODES)?;
         let tm = TipMetrics::of(&r.time, &r.tip_abs);
+        let t10 = TipMetrics::of(&r10.time, &r10.tip_abs);
         findings.root_mass.push((m2, tm.up.0, tm.down.0));
+        findings.root_mass.push((m2, t10.up.0, t10.down.0));
         let f2 = (m.suspension.stiffness / m2).sqrt() / (2.0 * std::f64::consts::PI);
         let mut row = metrics_row(format!("m2 = {m2} kg"), &tm);
+        row.push(format!("{} / {}", m4(t10.up.0), m4(t10.down.0)));
         row.push(format!("{f2:.3}"));
         table.row(row);
         series.push(Series {
@@ -307,10 +409,79 @@ pub fn root_mass(model: &Model, findings: &mut Findings) -> Result<Section, Erro
     Ok(Section {
         markdown: format!(
             "## Sensitivity to the fixed-end mass m2\n\nThe paper does not report m2; the \
-             model assumes 100 kg. 4 km/h, closed form, 1 mode as the paper.\n\n\
+             model assumes 100 kg. 4 km/h, closed form, 1 mode as the paper (curves and \
+             metrics) and {MANY_MODES} modes.\n\n\
              ![m2 sensitivity](root_mass.svg)\n\n{}\n",
             table.render()
         ),
         plots: vec![("root_mass.svg".into(), plot)],
+    })
+}
+
+/// Wheel radii tried in the rapier sensitivity, m.
+pub const WHEEL_RADII_M: [f64; 5] = [0.3, 0.375, 0.45, 0.55, 0.65];
+
+/// Sensitivity of the rapier crossing to the unreported wheel radius, 6 km/h.
+pub fn wheel_radius(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
+    use crate::chassis::{run_crossing, CrossingConfig};
+    let speed = 6.0 * KMH_TO_M_PER_S;
+    let mut table = MdTable::new(&[
+        "wheel radius (m)",
+        "front peak (N)",
+        "first lobe peak (N)",
+        "first lobe impulse (N s)",
+        "airborne (s)",
+        "tip up / down, closed form 10 modes (m)",
+        "tip up / down, FE (m)",
+    ]);
+    let mut series = Vec::new();
+    for r in WHEEL_RADII_M {
+        let m = cases::variant(model, |m| m.chassis.wheel_radius = r);
+        let crossing = run_crossing(&m, &CrossingConfig::defaults(&m, speed))?;
+        let f = &crossing.summary.front;
+        let (cf, fe) = cases::run_both(&m, speed, Drive::Rapier, MANY_MODES, FeRequest::default())?;
+        let (a, b) = (
+            TipMetrics::of(&cf.time, &cf.tip_abs),
+            TipMetrics::of(&fe.time, &fe.tip_abs),
+        );
+        findings.wheel_radius.push((r, f.peak_force_n, a.up.0));
+        table.row(vec![
+            format!("{r}"),
+            format!("{:.0}", f.peak_force_n),
+            format!("{:.0}", f.first_lobe_peak_n),
+            format!("{:.1}", f.impulse_n_s),
+            format!("{:.3}", f.airborne_s),
+            format!("{} / {}", m4(a.up.0), m4(a.down.0)),
+            format!("{} / {}", m4(b.up.0), m4(b.down.0)),
+        ]);
+        series.push(Series {
+            label: format!("R = {r} m"),
+            x: crossing.time.clone(),
+            y: crossing
+                .front
+                .force_dynamic
+                .iter()
+                .map(|v| v / 1000.0)
+                .collect(),
+            dashed: false,
+            color: series.len(),
+        });
+    }
+    let plot = LinePlot {
+        title: "rapier front-axle dynamic tyre force vs wheel radius, 6 km/h".into(),
+        x_label: "time from first contact t (s)".into(),
+        y_label: "front-axle dynamic force F_dyn (kN)".into(),
+        series,
+    };
+    Ok(Section {
+        markdown: format!(
+            "## Sensitivity to the wheel radius (rapier)\n\nThe paper does not report the \
+             wheel geometry; the model assumes R = 0.45 m. 6 km/h. A rigid circle meets the \
+             block's edge sqrt(2 R h - h^2) before it, so the climb is longer and gentler for \
+             larger wheels; after it the axle flies and lands.\n\n\
+             ![wheel radius](wheel_radius.svg)\n\n{}\n",
+            table.render()
+        ),
+        plots: vec![("wheel_radius.svg".into(), plot)],
     })
 }

@@ -1,0 +1,204 @@
+//! Verification tables: FE modes against the closed form and their convergence order, FE
+//! transients against the closed-form series, the three integrators against each other, and
+//! the coupled model against the one-way cascade.
+
+use super::cases::{self, Drive, TipMetrics, MANY_MODES};
+use super::markdown::{m4, sci, MdTable};
+use super::Section;
+use crate::error::Error;
+use crate::fe::{frequency_table, Coupling, DampingModel, MassKind, Solver};
+use crate::metrics::agreement;
+use crate::model::{Model, KMH_TO_M_PER_S};
+
+/// Element counts of the convergence table.
+pub const CONVERGENCE_ELEMENTS: [usize; 4] = [5, 10, 20, 40];
+
+/// Newmark step of the FE-vs-closed-form transient table, s: 10 modes reach ~300 Hz, which
+/// need this step to be resolved (the report's other runs use 1 ms).
+pub const TRANSIENT_DT: f64 = 1e-4;
+
+/// FE modes vs closed form, and the observed convergence order.
+pub fn modes(model: &Model) -> Result<Section, Error> {
+    let table40 = frequency_table(model, 40, MassKind::Consistent, MANY_MODES)?;
+    let mut t = MdTable::new(&[
+        "mode",
+        "closed form (Hz)",
+        "FE, 40 elements (Hz)",
+        "rel. error",
+    ]);
+    for r in &table40.modes {
+        t.row(vec![
+            r.index.to_string(),
+            format!("{:.6}", r.closed_form_hz),
+            format!("{:.6}", r.fe_hz),
+            sci(r.rel_error),
+        ]);
+    }
+    let errors: Vec<Vec<f64>> = CONVERGENCE_ELEMENTS
+        .iter()
+        .map(|&n| {
+            frequency_table(model, n, MassKind::Consistent, 3)
+                .map(|f| f.modes.iter().map(|r| r.rel_error.abs()).collect())
+        })
+        .collect::<Result<_, _>>()?;
+    let mut c = MdTable::new(&[
+        "elements N -> 2N",
+        "order, mode 1",
+        "order, mode 2",
+        "order, mode 3",
+    ]);
+    for k in 0..CONVERGENCE_ELEMENTS.len() - 1 {
+        let mut row = vec![format!(
+            "{} -> {}",
+            CONVERGENCE_ELEMENTS[k],
+            CONVERGENCE_ELEMENTS[k + 1]
+        )];
+        for m in 0..3 {
+            row.push(format!("{:.2}", (errors[k][m] / errors[k + 1][m]).log2()));
+        }
+        c.row(row);
+    }
+    Ok(Section {
+        markdown: format!(
+            "## Verification: modes\n\nFE (Hermite cubic, consistent mass) against the \
+             closed-form roots of cos(bL) cosh(bL) = -1, type A, L = 5 m (`boomdyn modes`).\n\n{}\n\
+             Observed order log2(e_N / e_2N) of the frequency error (expected 4):\n\n{}\n",
+            t.render(),
+            c.render()
+        ),
+        plots: vec![],
+    })
+}
+
+/// FE one-way transients against the closed-form series (1 and 10 modes), same damping.
+pub fn transients(model: &Model) -> Result<Section, Error> {
+    let mut t = MdTable::new(&[
+        "speed (km/h)",
+        "closed-form modes",
+        "correlation",
+        "max abs diff / peak",
+        "peak rel. error",
+    ]);
+    // modal damping on the FE side: every mode at the model's ratio, as the closed form
+    let fe = cases::fe_request(Solver::Newmark, Coupling::OneWay, DampingModel::Modal);
+    for v in super::studies::SPEEDS_KMH {
+        for modes in [1, MANY_MODES] {
+            let (cf, f) = cases::run_both_at(
+                model,
+                v * KMH_TO_M_PER_S,
+                Drive::Pulse,
+                modes,
+                fe,
+                TRANSIENT_DT,
+            )?;
+            let a = agreement(&cf.tip_abs, &f.tip_abs);
+            t.row(vec![
+                format!("{v}"),
+                modes.to_string(),
+                format!("{:.6}", a.correlation),
+                sci(a.max_abs_diff_over_peak),
+                sci(a.peak_rel_error),
+            ]);
+        }
+    }
+    Ok(Section {
+        markdown: format!(
+            "## Verification: FE against the closed-form series\n\nOne-way FE (40 elements, \
+             Newmark, dt = {TRANSIENT_DT} s, modal damping 0.12 on every mode) against the \
+             closed form with 1 mode (the paper) and {MANY_MODES} modes, absolute tip, paper's \
+             pulse. With 10 modes the two agree to the Newmark step error; with 1 mode the gap \
+             is the paper's modal truncation.\n\n{}\n",
+            t.render()
+        ),
+        plots: vec![],
+    })
+}
+
+/// Newmark vs HHT vs diffsol, and coupled vs one-way.
+pub fn solvers_and_coupling(model: &Model) -> Result<Section, Error> {
+    let speed = 4.0 * KMH_TO_M_PER_S;
+    let rayleigh = DampingModel::default();
+    let (_, reference) = cases::run_both(
+        model,
+        speed,
+        Drive::Pulse,
+        1,
+        cases::fe_request(Solver::diffsol(), Coupling::OneWay, rayleigh),
+    )?;
+    let mut t = MdTable::new(&[
+        "integrator",
+        "tip up (m)",
+        "tip down (m)",
+        "max abs diff / peak vs diffsol",
+    ]);
+    for (name, solver) in [
+        ("Newmark (average acceleration), dt = 1 ms", Solver::Newmark),
+        ("HHT-alpha (default alpha), dt = 1 ms", Solver::hht()),
+        ("diffsol ESDIRK34, rtol 1e-8", Solver::diffsol()),
+    ] {
+        let (_, f) = cases::run_both(
+            model,
+            speed,
+            Drive::Pulse,
+            1,
+            cases::fe_request(solver, Coupling::OneWay, rayleigh),
+        )?;
+        let m = TipMetrics::of(&f.time, &f.tip_abs);
+        let a = agreement(&reference.tip_abs, &f.tip_abs);
+        t.row(vec![
+            name.into(),
+            m4(m.up.0),
+            m4(m.down.0),
+            sci(a.max_abs_diff_over_peak),
+        ]);
+    }
+    let mut c = MdTable::new(&[
+        "speed (km/h)",
+        "one-way tip up / down (m)",
+        "coupled tip up / down (m)",
+        "coupled / one-way peak",
+    ]);
+    for v in super::studies::SPEEDS_KMH {
+        let s = v * KMH_TO_M_PER_S;
+        let (_, one) = cases::run_both(
+            model,
+            s,
+            Drive::Pulse,
+            1,
+            cases::fe_request(Solver::Newmark, Coupling::OneWay, rayleigh),
+        )?;
+        let (_, two) = cases::run_both(
+            model,
+            s,
+            Drive::Pulse,
+            1,
+            cases::fe_request(Solver::Newmark, Coupling::Coupled, rayleigh),
+        )?;
+        let (a, b) = (
+            TipMetrics::of(&one.time, &one.tip_abs),
+            TipMetrics::of(&two.time, &two.tip_abs),
+        );
+        let peak = |m: &TipMetrics| m.up.0.max(-m.down.0);
+        c.row(vec![
+            format!("{v}"),
+            format!("{} / {}", m4(a.up.0), m4(a.down.0)),
+            format!("{} / {}", m4(b.up.0), m4(b.down.0)),
+            format!("{:.3}", peak(&b) / peak(&a)),
+        ]);
+    }
+    let boom_mass = 2.0 * model.boom.section.mass_per_length() * model.boom.length;
+    Ok(Section {
+        markdown: format!(
+            "## Verification: integrators\n\nOne-way FE, 40 elements, Rayleigh 0.12 at modes 1 \
+             and 2, 4 km/h pulse.\n\n{}\n\n## Coupled against one-way\n\nThe coupled model \
+             solves axle, suspension and both booms as one system: the booms' {:.1} kg (against \
+             m2 = {} kg) load the suspension, which the paper's one-way cascade ignores. FE, \
+             40 elements per boom, Newmark, dt = 1 ms.\n\n{}\n",
+            t.render(),
+            boom_mass,
+            model.suspension.fixed_end_mass,
+            c.render()
+        ),
+        plots: vec![],
+    })
+}

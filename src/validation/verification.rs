@@ -53,8 +53,8 @@ pub fn modes(model: &Model) -> Result<Section, Error> {
             CONVERGENCE_ELEMENTS[k],
             CONVERGENCE_ELEMENTS[k + 1]
         )];
-        for m in 0..3 {
-            row.push(format!("{:.2}", (errors[k][m] / errors[k + 1][m]).log2()));
+        for (coarse, fine) in errors[k].iter().zip(&errors[k + 1]) {
+            row.push(format!("{:.2}", (coarse / fine).log2()));
         }
         c.row(row);
     }

@@ -183,6 +183,30 @@ pub fn speed(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
     })
 }
 
+/// Adds a case's closed-form tip (solid) and FE tip (dashed) in one colour.
+fn push_closed_form_and_fe(
+    series: &mut Vec<Series>,
+    label: &str,
+    color: usize,
+    cf: &crate::closed_form::CascadeResponse,
+    fe: &crate::fe::FeResponse,
+) {
+    series.push(Series {
+        label: label.to_string(),
+        x: cf.time.clone(),
+        y: cf.tip_abs.clone(),
+        dashed: false,
+        color,
+    });
+    series.push(Series {
+        label: format!("{label}, FE"),
+        x: fe.time.clone(),
+        y: fe.tip_abs.clone(),
+        dashed: true,
+        color,
+    });
+}
+
 /// Prominence threshold for the studies' peaks, as a fraction of the largest |x|.
 const PEAK_PROMINENCE_FRACTION: f64 = 0.05;
 
@@ -242,20 +266,7 @@ pub fn length(model: &Model, findings: &mut Findings) -> Result<Section, Error> 
         ]);
         table.row(row);
         let color = series.len() / 2;
-        series.push(Series {
-            label: format!("L = {l} m"),
-            x: r.time,
-            y: r.tip_abs,
-            dashed: false,
-            color,
-        });
-        series.push(Series {
-            label: format!("L = {l} m, FE"),
-            x: fe.time,
-            y: fe.tip_abs,
-            dashed: true,
-            color,
-        });
+        push_closed_form_and_fe(&mut series, &format!("L = {l} m"), color, &r, &fe);
     }
     let plot = LinePlot {
         title: "Absolute tip displacement vs boom length (paper Figure 13), 6 km/h".into(),
@@ -338,20 +349,7 @@ pub fn section(model: &Model, findings: &mut Findings) -> Result<Section, Error>
         ]);
         table.row(row);
         let color = series.len() / 2;
-        series.push(Series {
-            label: name.clone(),
-            x: r.time,
-            y: r.tip_abs,
-            dashed: false,
-            color,
-        });
-        series.push(Series {
-            label: format!("{name}, FE"),
-            x: fe.time,
-            y: fe.tip_abs,
-            dashed: true,
-            color,
-        });
+        push_closed_form_and_fe(&mut series, &name, color, &r, &fe);
     }
     let plot = LinePlot {
         title: "Absolute tip displacement, type A vs type B (paper Figure 14), 6 km/h".into(),

@@ -156,6 +156,8 @@ pub enum SolverArg {
     Hht,
     /// diffsol ESDIRK34, adaptive, rtol 1e-8 (output sampled every --dt).
     Diffsol,
+    /// Modal superposition, exact per mode (one-way only; the sweep fast path).
+    Modal,
 }
 
 /// FE coupling.
@@ -313,6 +315,7 @@ impl RunArgs {
                     alpha: self.hht_alpha,
                 },
                 SolverArg::Diffsol => Solver::diffsol(),
+                SolverArg::Modal => Solver::Modal,
             },
             coupling: match self.coupling {
                 CouplingArg::OneWay => Coupling::OneWay,

@@ -33,7 +33,7 @@ def banded_matvec(ab, u, x):
     return y
 
 
-def run(n_el):
+def run(n_el, record=None):
     h = LENGTH / n_el
     n = 2 * n_el
     k_e, m_e = element(h)
@@ -59,11 +59,58 @@ def run(n_el):
         a_new = a0 * (x_new - x) - 4 / DT * v - a
         v = v + DT / 2 * (a + a_new)
         x, a = x_new, a_new
+        if record is not None:
+            record.append(x[-2])
     t1 = time.perf_counter()
     return t1 - t0, x[-2]
 
 
+def run_acceleration_form(n_el):
+    """The same scheme solved for the acceleration (as boomdyn does): S a_new = f - C v_p -
+    K u_p, S = M + dt/2 C + dt^2/4 K. Free of the displacement form's cancellation
+    a_new = 4 (x_new - x) / dt^2 - ... (an accuracy check, not timed). Returns the tips."""
+    h = LENGTH / n_el
+    n = 2 * n_el
+    k_e, m_e = element(h)
+    K = np.zeros((n + 2, n + 2)); M = np.zeros((n + 2, n + 2))
+    for e in range(n_el):
+        s = slice(2 * e, 2 * e + 4)
+        K[s, s] += k_e; M[s, s] += m_e
+    K, M = K[2:, 2:], M[2:, 2:]
+    alpha, beta = rayleigh()
+    C = alpha * M + beta * K
+    r = np.zeros(n); r[0::2] = 1.0
+    mr = M @ r
+    S = cholesky_banded(to_upper_banded(M + DT / 2 * C + DT * DT / 4 * K, 3))
+    x = np.zeros(n); v = np.zeros(n); a = np.zeros(n)
+    tips = []
+    for step in range(STEPS):
+        f = -mr * accel((step + 1) * DT)
+        up = x + DT * v + DT * DT / 4 * a
+        vp = v + DT / 2 * a
+        a = cho_solve_banded((S, False), f - C @ vp - K @ up)
+        x = up + DT * DT / 4 * a
+        v = vp + DT / 2 * a
+        tips.append(x[-2])
+    return tips
+
+
 if __name__ == '__main__':
+    if sys.argv[1:2] == ['tips-acceleration-form']:
+        for n in [int(a) for a in sys.argv[2:]] or [40, 400]:
+            tips = run_acceleration_form(n)
+            print(f'numpy_acceleration_form elements={n} tip_100={tips[99]!r} '
+                  f'tip_500={tips[499]!r} tip_1000={tips[999]!r} tip_5000={tips[4999]!r} '
+                  f'peak={max(tips, key=abs)!r}')
+        sys.exit(0)
+    if sys.argv[1:2] == ['tips']:  # tip w(L) at steps 100, 500, 1000, 5000 and the peak
+        for n in [int(a) for a in sys.argv[2:]] or [40, 400]:
+            tips = []
+            run(n, tips)
+            print(f'numpy_banded elements={n} tip_100={tips[99]!r} tip_500={tips[499]!r} '
+                  f'tip_1000={tips[999]!r} tip_5000={tips[4999]!r} '
+                  f'peak={max(tips, key=abs)!r}')
+        sys.exit(0)
     for n in [int(a) for a in sys.argv[1:]] or [40, 400]:
         best = min(run(n)[0] for _ in range(3))
         print(f'numpy_banded elements={n} solve_s={best:.4f}')

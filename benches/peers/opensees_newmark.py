@@ -5,7 +5,7 @@ import openseespy.opensees as ops
 from common import *
 
 
-def run(n_el):
+def run(n_el, record=None):
     ops.wipe()
     ops.model('basic', '-ndm', 2, '-ndf', 3)
     h = LENGTH / n_el
@@ -31,6 +31,12 @@ def run(n_el):
     ops.algorithm('Linear', '-factorOnce')
     ops.integrator('Newmark', 0.5, 0.25)
     ops.analysis('Transient')
+    if record is not None:
+        ok = 0
+        for _ in range(STEPS):
+            ok |= ops.analyze(1, DT)
+            record.append(ops.nodeDisp(n_el + 1, 2))
+        return 0.0, ok, record[-1]
     t0 = time.perf_counter()
     ok = ops.analyze(STEPS, DT)
     t1 = time.perf_counter()
@@ -39,6 +45,14 @@ def run(n_el):
 
 
 if __name__ == '__main__':
+    if sys.argv[1:2] == ['tips']:  # tip w(L) at steps 100, 500, 1000, 5000 and the peak
+        for n in [int(a) for a in sys.argv[2:]] or [40, 400]:
+            tips = []
+            run(n, tips)
+            print(f'opensees elements={n} tip_100={tips[99]!r} tip_500={tips[499]!r} '
+                  f'tip_1000={tips[999]!r} tip_5000={tips[4999]!r} '
+                  f'peak={max(tips, key=abs)!r}')
+        sys.exit(0)
     for n in [int(a) for a in sys.argv[1:]] or [40, 400]:
         best = min(run(n)[0] for _ in range(3))
         print(f'opensees elements={n} solve_s={best:.4f}')

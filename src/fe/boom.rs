@@ -5,19 +5,27 @@ use serde::Serialize;
 
 use super::damping::{modal_damping_matrix, DampingModel, Rayleigh};
 use super::mesh::{BeamMesh, ClampedBeam};
-use super::modal::{beam_modes, BeamModes};
+use super::modal::{beam_modes_up_to, BeamModes, DENSE_MODAL_MAX_DOFS};
 use super::profile::SymmetricProfile;
 use crate::error::{Error, NumericalError};
 
-/// Largest number of elements accepted for a boom (the modal analysis is dense, O(n^3)).
-pub const MAX_ELEMENTS: usize = 1000;
+/// Largest number of elements accepted for a boom. Up to [`DENSE_MODAL_MAX_DOFS`] / 2
+/// elements every mode is solved (dense, O(n^3)); above, the lowest [`LARGE_MESH_MODES`] by
+/// subspace iteration (O(n)), and the step is O(n) too: the cap only bounds memory and
+/// run time (20 000 DOFs, a few MB per matrix, about 0.2 ms per step).
+pub const MAX_ELEMENTS: usize = 10_000;
+
+/// Modes solved for a mesh above the dense limit: the report's and the Rayleigh fit's
+/// (fitting modes must lie among them), and the step guard's.
+pub const LARGE_MESH_MODES: usize = 24;
 
 /// The FE boom with its damping.
 #[derive(Debug, Clone)]
 pub struct DampedBoom {
     /// K, M and the rigid inertia load.
     pub beam: ClampedBeam,
-    /// All modes of the mesh.
+    /// The mesh's modes: all of them up to [`DENSE_MODAL_MAX_DOFS`], else the lowest
+    /// [`LARGE_MESH_MODES`].
     pub modes: BeamModes,
     /// The damping model used.
     pub damping_model: DampingModel,
@@ -25,7 +33,7 @@ pub struct DampedBoom {
     pub rayleigh: Option<Rayleigh>,
     /// The damping matrix C.
     pub damping: SymmetricProfile,
-    /// Resulting damping ratio of every FE mode, ascending frequency.
+    /// Resulting damping ratio of every solved FE mode, ascending frequency.
     pub mode_damping_ratios: Vec<f64>,
 }
 
@@ -57,8 +65,20 @@ impl DampedBoom {
             .into());
         }
         let beam = mesh.assemble();
-        let modes = beam_modes(&beam)?;
+        let modes = beam_modes_up_to(&beam, LARGE_MESH_MODES)?;
         let w = &modes.basis.angular_frequency;
+        if matches!(damping_model, DampingModel::Modal) && w.len() < beam.mass.order() {
+            return Err(crate::InputError::invalid(
+                "command line",
+                "--damping",
+                "modal",
+                format!(
+                    "modal damping needs every mode: at most {} elements (use Rayleigh)",
+                    DENSE_MODAL_MAX_DOFS / 2
+                ),
+            )
+            .into());
+        }
         damping_model.validate(w.len())?;
         let (rayleigh, damping, ratios) = match damping_model {
             DampingModel::Rayleigh {

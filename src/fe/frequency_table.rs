@@ -4,7 +4,7 @@ use serde::Serialize;
 
 use super::element::MassKind;
 use super::mesh::BeamMesh;
-use super::modal::beam_modes;
+use super::modal::beam_modes_up_to;
 use crate::closed_form::cantilever_modes;
 use crate::error::{Error, InputError};
 use crate::model::Model;
@@ -67,7 +67,7 @@ pub fn frequency_table(
         section: model.boom.section,
         mass_kind,
     };
-    let fe = beam_modes(&mesh.assemble())?;
+    let fe = beam_modes_up_to(&mesh.assemble(), count)?;
     let cf = cantilever_modes(&model.boom.section, model.boom.length, count, 0.0)?;
     Ok(FrequencyTable {
         modes: cf

@@ -1,7 +1,8 @@
 //! Accuracy guards for a fixed step: a mode with fewer than [`MIN_STEPS_PER_PERIOD`] steps per
 //! period is poorly resolved. Newmark average acceleration keeps its amplitude but lengthens
 //! its period (relative error about `(w dt)^2 / 12`); HHT-alpha damps it numerically. The
-//! adaptive solver picks its own steps and needs no guard.
+//! adaptive solver picks its own steps and the modal recursion is exact per mode: neither needs
+//! the guard.
 
 use super::simulate::Solver;
 
@@ -16,7 +17,7 @@ pub fn step_warnings(
     modes_that_matter: usize,
     solver: Solver,
 ) -> Vec<String> {
-    if matches!(solver, Solver::Diffsol { .. }) {
+    if matches!(solver, Solver::Diffsol { .. } | Solver::Modal) {
         return Vec::new();
     }
     let mut out = Vec::new();

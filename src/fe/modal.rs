@@ -141,7 +141,37 @@ pub struct BeamModes {
 /// shape's error and the element energies do not cancel, so the refined low frequencies are
 /// accurate to about 1e-13 relative.
 pub fn beam_modes(beam: &ClampedBeam) -> Result<BeamModes, NumericalError> {
-    let mut basis = solve_modes(&beam.stiffness, &beam.mass)?;
+    Ok(finish_beam_modes(
+        beam,
+        solve_modes(&beam.stiffness, &beam.mass)?,
+    ))
+}
+
+/// The lowest `count` modes of a clamped beam by subspace iteration
+/// ([`super::subspace::lowest_modes`]: linear in the mesh), refined, signed and with
+/// participation factors exactly as [`beam_modes`].
+pub fn beam_modes_lowest(beam: &ClampedBeam, count: usize) -> Result<BeamModes, NumericalError> {
+    let count = count.min(beam.mass.order());
+    Ok(finish_beam_modes(
+        beam,
+        super::subspace::lowest_modes(&beam.stiffness, &beam.mass, count)?,
+    ))
+}
+
+/// Largest number of DOFs for which the modal analysis solves every mode densely (O(n^3):
+/// about a second at 2000 DOFs); larger meshes get their lowest modes only.
+pub const DENSE_MODAL_MAX_DOFS: usize = 2000;
+
+/// All modes (dense) up to [`DENSE_MODAL_MAX_DOFS`], else the lowest `count`.
+pub fn beam_modes_up_to(beam: &ClampedBeam, count: usize) -> Result<BeamModes, NumericalError> {
+    if beam.mass.order() <= DENSE_MODAL_MAX_DOFS {
+        beam_modes(beam)
+    } else {
+        beam_modes_lowest(beam, count)
+    }
+}
+
+fn finish_beam_modes(beam: &ClampedBeam, mut basis: ModalBasis) -> BeamModes {
     let n = beam.mass.order();
     let mut m_phi = vec![0.0; n];
     for (w, phi) in basis.angular_frequency.iter_mut().zip(&basis.shapes) {
@@ -171,9 +201,9 @@ pub fn beam_modes(beam: &ClampedBeam) -> Result<BeamModes, NumericalError> {
             tip_shape: phi[tip] * root_mass,
         });
     }
-    Ok(BeamModes {
+    BeamModes {
         basis,
         modes,
         participation,
-    })
+    }
 }

@@ -15,10 +15,14 @@
 //! Solving for `a_{n+1}` gives the effective matrix `S = M + (1 + alpha) gamma dt C +
 //! (1 + alpha) beta dt^2 K`, constant for a fixed step: it is factorised once in
 //! [`NewmarkStepper::new`]; [`NewmarkStepper::step`] does two matrix-vector products and one
-//! factored solve, with no allocation.
+//! factored solve, with no allocation. When the matrices are a band of half-bandwidth 3 with
+//! a few dense trailing rows (the one-way and the coupled boom with Rayleigh damping), the
+//! step runs on [`super::banded`]'s contiguous kernels (`L D L^T`, fused `C v + K u`);
+//! otherwise (modal damping: a dense `C`) on the profile Cholesky.
 
 use serde::Serialize;
 
+use super::banded::{BandVector, BandedBordered, BandedLdl};
 use super::profile::ProfileCholesky;
 use super::system::{LinearDynamics, SampledInput};
 use crate::error::{InputError, NumericalError};
@@ -62,23 +66,63 @@ impl NewmarkParameters {
 /// about 1e-8 per cycle.
 pub const DEFAULT_HHT_ALPHA: f64 = -0.1;
 
+/// The factorised effective matrix with the step's buffers, in one of two storages.
+#[derive(Debug, Clone)]
+enum Kernel {
+    /// Bordered band (contiguous, padded).
+    Banded {
+        damping: BandedBordered,
+        stiffness: BandedBordered,
+        effective: BandedLdl,
+        u_predicted: BandVector,
+        v_predicted: BandVector,
+        rhs: BandVector,
+    },
+    /// Any profile.
+    Profile {
+        effective: ProfileCholesky,
+        u_predicted: Vec<f64>,
+        v_predicted: Vec<f64>,
+        rhs: Vec<f64>,
+    },
+}
+
 /// The stepper: system, factorised effective matrix, state and preallocated buffers.
 #[derive(Debug, Clone)]
 pub struct NewmarkStepper {
     system: LinearDynamics,
     parameters: NewmarkParameters,
     dt: f64,
-    effective: ProfileCholesky,
+    kernel: Kernel,
     /// `M^-1 b`: the jump of the acceleration per unit jump of the input.
     mass_inverse_load: Vec<f64>,
     u: Vec<f64>,
     v: Vec<f64>,
     a: Vec<f64>,
     s: f64,
-    u_predicted: Vec<f64>,
-    v_predicted: Vec<f64>,
-    rhs: Vec<f64>,
     step_index: usize,
+}
+
+/// `u += dt v + b1 a + b2 a_new`, `v += g1 a + g a_new`, `a = a_new`, element-wise.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn update(u: &mut [f64], v: &mut [f64], a: &mut [f64], a_new: &[f64], c: [f64; 5]) {
+    let [dt, b1, b2, g1, g] = c;
+    for (((u, v), a), &an) in u.iter_mut().zip(v.iter_mut()).zip(a.iter_mut()).zip(a_new) {
+        *u += dt * *v + b1 * *a + b2 * an;
+        *v += g1 * *a + g * an;
+        *a = an;
+    }
+}
+
+/// `up = u + cu1 v + cu2 a`, `vp = v + cv a`, element-wise.
+#[inline(always)]
+fn predict(u: &[f64], v: &[f64], a: &[f64], up: &mut [f64], vp: &mut [f64], c: [f64; 3]) {
+    let [cu1, cu2, cv] = c;
+    for ((((&u, &v), &a), up), vp) in u.iter().zip(v).zip(a).zip(up.iter_mut()).zip(vp.iter_mut()) {
+        *up = u + cu1 * v + cu2 * a;
+        *vp = v + cv * a;
+    }
 }
 
 impl NewmarkStepper {
@@ -90,6 +134,27 @@ impl NewmarkStepper {
         dt: f64,
         s0: f64,
     ) -> Result<Self, NumericalError> {
+        Self::build(system, parameters, dt, s0, true)
+    }
+
+    /// As [`NewmarkStepper::new`] but always on the general profile kernels (the reference
+    /// the banded kernels are benchmarked and tested against).
+    pub fn new_profile(
+        system: LinearDynamics,
+        parameters: NewmarkParameters,
+        dt: f64,
+        s0: f64,
+    ) -> Result<Self, NumericalError> {
+        Self::build(system, parameters, dt, s0, false)
+    }
+
+    fn build(
+        system: LinearDynamics,
+        parameters: NewmarkParameters,
+        dt: f64,
+        s0: f64,
+        allow_banded: bool,
+    ) -> Result<Self, NumericalError> {
         let n = system.dofs();
         let p = parameters;
         let mut s = system.mass.clone();
@@ -97,7 +162,38 @@ impl NewmarkStepper {
         let kd = (1.0 + p.alpha) * p.beta * dt * dt;
         s = super::SymmetricProfile::combine(1.0, &s, cd, &system.damping);
         s = super::SymmetricProfile::combine(1.0, &s, kd, &system.stiffness);
-        let effective = s.cholesky("Newmark effective matrix M + g dt C + b dt^2 K")?;
+        let name = "Newmark effective matrix M + g dt C + b dt^2 K";
+        let banded = (
+            BandedBordered::from_profile(&system.damping),
+            BandedBordered::from_profile(&system.stiffness),
+        );
+        let ldl = if allow_banded {
+            BandedLdl::new(&s, name)?
+        } else {
+            None
+        };
+        let kernel = match (banded, ldl) {
+            ((Some(damping), Some(stiffness)), Some(effective))
+                if damping.band_rows() == effective.band_rows()
+                    && stiffness.band_rows() == effective.band_rows() =>
+            {
+                let (band, border) = (effective.band_rows(), n - effective.band_rows());
+                Kernel::Banded {
+                    damping,
+                    stiffness,
+                    effective,
+                    u_predicted: BandVector::zeros(band, border),
+                    v_predicted: BandVector::zeros(band, border),
+                    rhs: BandVector::zeros(band, border),
+                }
+            }
+            _ => Kernel::Profile {
+                effective: s.cholesky(name)?,
+                u_predicted: vec![0.0; n],
+                v_predicted: vec![0.0; n],
+                rhs: vec![0.0; n],
+            },
+        };
         let mut mass_inverse_load = system.load.clone();
         system
             .mass
@@ -108,15 +204,12 @@ impl NewmarkStepper {
             system,
             parameters,
             dt,
-            effective,
+            kernel,
             mass_inverse_load,
             u: vec![0.0; n],
             v: vec![0.0; n],
             a,
             s: s0,
-            u_predicted: vec![0.0; n],
-            v_predicted: vec![0.0; n],
-            rhs: vec![0.0; n],
             step_index: 0,
         })
     }
@@ -141,33 +234,85 @@ impl NewmarkStepper {
         let p = self.parameters;
         let dt = self.dt;
         let ap = 1.0 + p.alpha;
-        let cu = ap * dt * dt * (0.5 - p.beta);
-        let cv = ap * dt * (1.0 - p.gamma);
-        for i in 0..self.u.len() {
-            self.u_predicted[i] = self.u[i] + ap * dt * self.v[i] + cu * self.a[i];
-            self.v_predicted[i] = self.v[i] + cv * self.a[i];
-        }
+        let predictor = [
+            ap * dt,
+            ap * dt * dt * (0.5 - p.beta),
+            ap * dt * (1.0 - p.gamma),
+        ];
         let load = ap * s_next - p.alpha * self.s;
-        for (r, b) in self.rhs.iter_mut().zip(&self.system.load) {
-            *r = b * load;
-        }
-        self.system
-            .damping
-            .mul_vec_add(-1.0, &self.v_predicted, &mut self.rhs);
-        self.system
-            .stiffness
-            .mul_vec_add(-1.0, &self.u_predicted, &mut self.rhs);
-        self.effective.solve_in_place(&mut self.rhs);
-        let (b2, g) = (dt * dt * p.beta, dt * p.gamma);
-        let (b1, g1) = (dt * dt * (0.5 - p.beta), dt * (1.0 - p.gamma));
-        for i in 0..self.u.len() {
-            let a_new = self.rhs[i];
-            self.u[i] += dt * self.v[i] + b1 * self.a[i] + b2 * a_new;
-            self.v[i] += g1 * self.a[i] + g * a_new;
-            self.a[i] = a_new;
+        let corrector = [
+            dt,
+            dt * dt * (0.5 - p.beta),
+            dt * dt * p.beta,
+            dt * (1.0 - p.gamma),
+            dt * p.gamma,
+        ];
+        let (u, v, a) = (&mut self.u, &mut self.v, &mut self.a);
+        match &mut self.kernel {
+            Kernel::Banded {
+                damping,
+                stiffness,
+                effective,
+                u_predicted,
+                v_predicted,
+                rhs,
+            } => {
+                let band = effective.band_rows();
+                let (ub, uo) = u.split_at_mut(band);
+                let (vb, vo) = v.split_at_mut(band);
+                let (ab, ao) = a.split_at_mut(band);
+                predict(
+                    ub,
+                    vb,
+                    ab,
+                    u_predicted.band_mut(),
+                    v_predicted.band_mut(),
+                    predictor,
+                );
+                predict(
+                    uo,
+                    vo,
+                    ao,
+                    u_predicted.border_mut(),
+                    v_predicted.border_mut(),
+                    predictor,
+                );
+                BandedBordered::negated_pair_product(
+                    damping,
+                    v_predicted,
+                    stiffness,
+                    u_predicted,
+                    &self.system.load,
+                    load,
+                    rhs,
+                );
+                effective.solve_in_place(rhs);
+                update(ub, vb, ab, rhs.band(), corrector);
+                update(uo, vo, ao, rhs.border(), corrector);
+            }
+            Kernel::Profile {
+                effective,
+                u_predicted,
+                v_predicted,
+                rhs,
+            } => {
+                predict(u, v, a, u_predicted, v_predicted, predictor);
+                for (r, b) in rhs.iter_mut().zip(&self.system.load) {
+                    *r = b * load;
+                }
+                self.system.damping.mul_vec_add(-1.0, v_predicted, rhs);
+                self.system.stiffness.mul_vec_add(-1.0, u_predicted, rhs);
+                effective.solve_in_place(rhs);
+                update(u, v, a, rhs, corrector);
+            }
         }
         self.s = s_next;
         self.step_index += 1;
+    }
+
+    /// Whether the step runs on the bordered-band kernels (else the profile ones).
+    pub fn uses_banded_kernels(&self) -> bool {
+        matches!(self.kernel, Kernel::Banded { .. })
     }
 
     /// Applies a jump `ds` of the input at the current time: the acceleration jumps by

@@ -217,6 +217,15 @@ impl ProfileCholesky {
         self.l.order()
     }
 
+    /// Entry `L_ij` of the factor (`j <= i`; zero outside the profile).
+    pub fn factor_entry(&self, i: usize, j: usize) -> f64 {
+        if j > i {
+            0.0
+        } else {
+            self.l.get(i, j)
+        }
+    }
+
     /// Solves `L y = b` in place.
     pub fn solve_lower_in_place(&self, x: &mut [f64]) {
         let l = &self.l;

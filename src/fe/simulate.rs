@@ -17,6 +17,7 @@ use super::damping::{DampingModel, Rayleigh};
 use super::element::MassKind;
 use super::guards::step_warnings;
 use super::mesh::BeamMesh;
+use super::modal_stepper::{integrate_modal, retained_modes};
 use super::newmark::{integrate, NewmarkParameters, DEFAULT_HHT_ALPHA};
 use super::one_way::one_way_system;
 use super::system::SampledInput;
@@ -44,6 +45,9 @@ pub enum Solver {
         /// Relative tolerance.
         rtol: f64,
     },
+    /// Modal superposition, exact per mode, modes by [`super::modal_stepper::retained_modes`]
+    /// (one-way only: the fast path).
+    Modal,
 }
 
 impl Solver {
@@ -166,8 +170,17 @@ pub fn simulate(
     let newmark_parameters = match request.solver {
         Solver::Newmark => Some(NewmarkParameters::average_acceleration()),
         Solver::Hht { alpha } => Some(NewmarkParameters::hht(alpha)?),
-        Solver::Diffsol { .. } => None,
+        Solver::Diffsol { .. } | Solver::Modal => None,
     };
+    if request.solver == Solver::Modal && request.coupling == Coupling::Coupled {
+        return Err(InputError::invalid(
+            "command line",
+            "--solver",
+            "modal",
+            "modal superposition runs the one-way boom only (use --coupling one-way)",
+        )
+        .into());
+    }
     let (dofs, y1, y2, tip_rel) = match request.coupling {
         Coupling::OneWay => {
             let system = one_way_system(&boom);
@@ -203,6 +216,20 @@ pub fn simulate(
                     let tip_rel = r.dofs.into_iter().next().expect("one watched DOF");
                     let y2 = r.y2.unwrap_or_else(|| closed_form.y2.clone());
                     (dofs, r.y1.or_else(|| closed_form.y1.clone()), y2, tip_rel)
+                }
+                (None, Solver::Modal) => {
+                    let input = match excitation {
+                        Excitation::BaseAcceleration(r) => SampledInput::from_record(r, dt, steps),
+                        _ => SampledInput::continuous(dt, closed_form.root_acceleration.clone()),
+                    };
+                    let modes = retained_modes(&boom, dt);
+                    let tip_rel = integrate_modal(&boom, modes, &input)?;
+                    (
+                        dofs,
+                        closed_form.y1.clone(),
+                        closed_form.y2.clone(),
+                        tip_rel,
+                    )
                 }
                 (None, _) => unreachable!("fixed-step solvers have parameters"),
             }

@@ -5,6 +5,8 @@
 pub mod cantilever;
 pub mod free_decay;
 pub mod noise;
+pub mod peer_problem;
 pub mod rk4;
 
 pub use cantilever::UniformCantilever;
+pub use peer_problem::PeerProblem;

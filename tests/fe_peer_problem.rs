@@ -1,0 +1,109 @@
+//! Our Newmark stepper on the peers' problem (`boomdyn::reference::PeerProblem`, the problem
+//! of benches/peers/common.py) reproduces the NumPy peer's tip history.
+//!
+//! Reference values (tip at steps 100, 500, 1000, 5000 and the peak tip, m):
+//! - `python3 benches/peers/numpy_banded_newmark.py tips-acceleration-form 40 400`: the
+//!   same scheme solved for the acceleration, as we do;
+//! - `python3 benches/peers/numpy_banded_newmark.py tips 40 400`: the timed peer, solved for
+//!   the displacement, which recovers the acceleration as `4 (x_(n+1) - x_n) / dt^2 - ...`.
+//!
+//! The OpenSees peer (`opensees_newmark.py tips`) reports exactly twice these tips at every
+//! step (consistent and lumped mass alike): its UniformExcitation load comes out doubled in
+//! that script; it is not used as a reference here.
+
+use boomdyn::reference::PeerProblem;
+
+/// Rounding in these runs is set by the products `K u` (entries up to `E I 12 / h^3`
+/// against a result of order `rho A h s`): it grows with the condition of `K`, as `N^4`.
+/// Measured: same form 4.7e-13 m at 40 elements and 3.4e-9 m at 400; displacement form
+/// 2.6e-10 m and 4.9e-6 m (its cancellation `4 (x_(n+1) - x_n) / dt^2` adds a factor).
+/// The bounds below are those scalings with a factor 2-4 of margin; all stay far below any
+/// modelling difference (the load definition alone moves the tip by O(1/N), percent level).
+fn conditioning(elements: usize) -> f64 {
+    (elements as f64 / 40.0).powi(4)
+}
+
+/// Same scheme, same matrices, same unknown: only the order of rounding differs.
+const SAME_FORM_TOLERANCE_AT_40: f64 = 1e-12;
+
+/// Against the displacement form.
+const DISPLACEMENT_FORM_TOLERANCE_AT_40: f64 = 1e-9;
+
+type Tips = [(usize, [f64; 5]); 2];
+
+const NUMPY_ACCELERATION_FORM: Tips = [
+    (
+        40,
+        [
+            -0.059343705148006416,
+            -0.13414052003079244,
+            0.13799046452468097,
+            -0.008397122741588695,
+            -0.21960051518870324,
+        ],
+    ),
+    (
+        400,
+        [
+            -0.05934345582786774,
+            -0.134141031800703,
+            0.13799106711443307,
+            -0.008397148981955992,
+            -0.21960159217562,
+        ],
+    ),
+];
+
+const NUMPY_DISPLACEMENT_FORM: Tips = [
+    (
+        40,
+        [
+            -0.05934370514894482,
+            -0.13414052028820664,
+            0.13799046473201415,
+            -0.008397122629735373,
+            -0.21960051530621705,
+        ],
+    ),
+    (
+        400,
+        [
+            -0.05934342570003067,
+            -0.1341361316437264,
+            0.137987552904259,
+            -0.008399112276442914,
+            -0.21959934268865233,
+        ],
+    ),
+];
+
+fn our_tips(elements: usize) -> [f64; 5] {
+    let problem = PeerProblem { elements };
+    let mut stepper = problem.stepper().unwrap();
+    assert!(stepper.uses_banded_kernels());
+    let tip = problem.run(&mut stepper);
+    let peak = tip
+        .iter()
+        .copied()
+        .fold(0.0f64, |m, x| if x.abs() > m.abs() { x } else { m });
+    [tip[100], tip[500], tip[1000], tip[5000], peak]
+}
+
+#[test]
+fn newmark_tip_matches_the_numpy_peer() {
+    for ((elements, same), (_, displacement)) in
+        NUMPY_ACCELERATION_FORM.iter().zip(&NUMPY_DISPLACEMENT_FORM)
+    {
+        let got = our_tips(*elements);
+        for ((g, a), d) in got.iter().zip(same).zip(displacement) {
+            assert!(
+                (g - a).abs() < SAME_FORM_TOLERANCE_AT_40 * conditioning(*elements),
+                "{elements} elements: {g} vs NumPy (acceleration form) {a}"
+            );
+            assert!(
+                (g - d).abs() < DISPLACEMENT_FORM_TOLERANCE_AT_40 * conditioning(*elements),
+                "{elements} elements: {g} vs NumPy (displacement form) {d}"
+            );
+        }
+    }
+}

@@ -90,37 +90,31 @@ impl CascadeStepper {
     }
 
     /// One exact step with the input going linearly from `u0` to `u1` (N) over the step.
+    ///
+    /// The sums are grouped as balanced trees, the input terms apart: the state's
+    /// dependency chain from one step to the next is then one multiply and two adds deep
+    /// (a left-to-right sum of six products would be six adds deep).
     #[inline]
     pub fn step(&mut self, u0: f64, u1: f64) {
         let s = self.upstream;
         let du = u1 - u0;
         for (block, m) in self.modes.iter().zip(self.modal.iter_mut()) {
-            let x = [s[0], s[1], s[2], s[3], m[0], m[1]];
-            let mut next = [0.0; 2];
-            for (a, out) in next.iter_mut().enumerate() {
-                let row = &block.phi[a];
-                *out = row[0] * x[0]
-                    + row[1] * x[1]
-                    + row[2] * x[2]
-                    + row[3] * x[3]
-                    + row[4] * x[4]
-                    + row[5] * x[5]
-                    + block.g0[a] * u0
-                    + block.g1[a] * du;
-            }
-            *m = next;
+            let [r0, r1] = &block.phi;
+            let forced0 = block.g0[0] * u0 + block.g1[0] * du;
+            let forced1 = block.g0[1] * u0 + block.g1[1] * du;
+            let q = ((r0[0] * s[0] + r0[1] * s[1]) + (r0[2] * s[2] + r0[3] * s[3]))
+                + ((r0[4] * m[0] + r0[5] * m[1]) + forced0);
+            let q_rate = ((r1[0] * s[0] + r1[1] * s[1]) + (r1[2] * s[2] + r1[3] * s[3]))
+                + ((r1[4] * m[0] + r1[5] * m[1]) + forced1);
+            *m = [q, q_rate];
         }
-        let mut next = [0.0; 4];
-        for (r, out) in next.iter_mut().enumerate() {
-            let row = &self.upstream_phi[r];
-            *out = row[0] * s[0]
-                + row[1] * s[1]
-                + row[2] * s[2]
-                + row[3] * s[3]
-                + self.upstream_g0[r] * u0
-                + self.upstream_g1[r] * du;
-        }
-        self.upstream = next;
+        let p = &self.upstream_phi;
+        let (g0, g1) = (&self.upstream_g0, &self.upstream_g1);
+        self.upstream = std::array::from_fn(|r| {
+            let row = &p[r];
+            ((row[0] * s[0] + row[1] * s[1]) + (row[2] * s[2] + row[3] * s[3]))
+                + (g0[r] * u0 + g1[r] * du)
+        });
     }
 
     /// Tip deflection relative to the root w(L), m.

@@ -66,8 +66,10 @@ impl NewmarkParameters {
 /// about 1e-8 per cycle.
 pub const DEFAULT_HHT_ALPHA: f64 = -0.1;
 
-/// The factorised effective matrix with the step's buffers, in one of two storages.
+/// The factorised effective matrix with the step's buffers, in one of two storages (one
+/// per stepper: the size difference of the variants does not matter).
 #[derive(Debug, Clone)]
+#[allow(clippy::large_enum_variant)]
 enum Kernel {
     /// Bordered band (contiguous, padded).
     Banded {

@@ -17,6 +17,7 @@
 
 use super::cantilever::UniformCantilever;
 use crate::error::NumericalError;
+use crate::excitation::PiecewiseLinear;
 use crate::fe::{LinearDynamics, NewmarkParameters, NewmarkStepper, Rayleigh};
 
 /// The peers' problem at a given mesh.
@@ -83,6 +84,29 @@ impl PeerProblem {
         } else {
             0.0
         }
+    }
+
+    /// The sampled input joined linearly (what a step sees), as a record for the adaptive
+    /// solver: 0 at t = 0, 10 m/s^2 from dt to 0.089 s, 0 from 0.09 s to 5 s.
+    pub fn record() -> PiecewiseLinear {
+        let last_on = (PEER_PULSE_DURATION / PEER_DT).round() as usize - 1;
+        PiecewiseLinear::new(
+            vec![
+                0.0,
+                PEER_DT,
+                last_on as f64 * PEER_DT,
+                (last_on + 1) as f64 * PEER_DT,
+                PEER_STEPS as f64 * PEER_DT,
+            ],
+            vec![
+                0.0,
+                PEER_PULSE_ACCELERATION,
+                PEER_PULSE_ACCELERATION,
+                0.0,
+                0.0,
+            ],
+        )
+        .expect("a valid record")
     }
 
     /// The Newmark stepper at rest (effective matrix factorised).

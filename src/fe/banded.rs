@@ -5,10 +5,11 @@
 //! Rows `0..band` have `A_ij = 0` for `|i - j| > 3` among themselves; rows `band..n` (the
 //! border, at most [`MAX_BORDER`]) may couple with every row. Storage:
 //!
-//! - band: `diagonals[d][i] = A(i, i + d - 3)`, `d = 0..7` (both triangles, zero outside the
-//!   matrix), so that `(A x)_i = sum_d diagonals[d][i] x_(i + d - 3)` is a gather with fixed
-//!   offsets over a padded `x` (three zeros either side): no branch, no bounds check left in
-//!   the loop;
+//! - band: the diagonal and the upper triangle only, `upper[k][3 + i] = A(i, i + k)`,
+//!   `k = 0..4`, with three leading zeros (and zero outside the matrix), so that
+//!   `(A x)_i = sum_k upper[k][3 + i] x_(i + k) + sum_(k >= 1) upper[k][3 + i - k] x_(i - k)`
+//!   is a gather with fixed offsets over a padded `x` (three zeros either side): no branch, no
+//!   bounds check left in the loop, and each symmetric entry is stored (and streamed) once;
 //! - border row `t`: `A(band + t, 0..=band + t)`, dense.
 //!
 //! The factor `A = L D L^T` (unit lower `L`, the profile Cholesky's `L_ij / L_jj` and
@@ -23,7 +24,6 @@ use crate::error::NumericalError;
 
 /// Half-bandwidth of the band part.
 pub const HALF_BANDWIDTH: usize = 3;
-const WIDTH: usize = 2 * HALF_BANDWIDTH + 1;
 const PAD: usize = HALF_BANDWIDTH;
 
 /// Most dense border rows accepted (the coupled model has 2).
@@ -108,7 +108,7 @@ fn split(a: &SymmetricProfile) -> Option<usize> {
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandedBordered {
     band: usize,
-    diagonals: [Vec<f64>; WIDTH],
+    upper: [Vec<f64>; HALF_BANDWIDTH + 1],
     border: Vec<Vec<f64>>,
 }
 
@@ -121,24 +121,17 @@ impl BandedBordered {
     }
 
     fn from_entries(n: usize, band: usize, entry: impl Fn(usize, usize) -> f64) -> Self {
-        let diagonals = std::array::from_fn(|d| {
-            (0..band)
-                .map(|i| {
-                    let j = i as isize + d as isize - PAD as isize;
-                    if j >= 0 && (j as usize) < band {
-                        entry(i, j as usize)
-                    } else {
-                        0.0
-                    }
-                })
-                .collect()
+        let upper = std::array::from_fn(|k| {
+            let mut v = vec![0.0; PAD];
+            v.extend((0..band).map(|i| if i + k < band { entry(i, i + k) } else { 0.0 }));
+            v
         });
         let border = (band..n)
             .map(|r| (0..=r).map(|j| entry(r, j)).collect())
             .collect();
         Self {
             band,
-            diagonals,
+            upper,
             border,
         }
     }
@@ -175,18 +168,27 @@ impl BandedBordered {
         let nb = a.border.len();
         assert!(load.len() == n + nb && x.border().len() == nb && z.border().len() == nb);
         let (xp, zp) = (x.padded(), z.padded());
-        let [a0, a1, a2, a3, a4, a5, a6] = a.diagonals.each_ref().map(|d| &d[..n]);
-        let [b0, b1, b2, b3, b4, b5, b6] = b.diagonals.each_ref().map(|d| &d[..n]);
-        let [x0, x1, x2, x3, x4, x5, x6] = std::array::from_fn(|d| &xp[d..d + n]);
-        let [z0, z1, z2, z3, z4, z5, z6] = std::array::from_fn(|d| &zp[d..d + n]);
+        // row i reads upper[k][3 + i] (A(i, i + k)) and upper[k][3 + i - k] (A(i - k, i))
+        fn hi(m: &BandedBordered, k: usize, n: usize) -> &[f64] {
+            &m.upper[k][PAD..PAD + n]
+        }
+        fn lo(m: &BandedBordered, k: usize, n: usize) -> &[f64] {
+            &m.upper[k][PAD - k..PAD - k + n]
+        }
+        let (ad, a1, a2, a3) = (hi(a, 0, n), hi(a, 1, n), hi(a, 2, n), hi(a, 3, n));
+        let (a1l, a2l, a3l) = (lo(a, 1, n), lo(a, 2, n), lo(a, 3, n));
+        let (bd, b1, b2, b3) = (hi(b, 0, n), hi(b, 1, n), hi(b, 2, n), hi(b, 3, n));
+        let (b1l, b2l, b3l) = (lo(b, 1, n), lo(b, 2, n), lo(b, 3, n));
+        let [xm3, xm2, xm1, x0, xp1, xp2, xp3] = std::array::from_fn(|d| &xp[d..d + n]);
+        let [zm3, zm2, zm1, z0, zp1, zp2, zp3] = std::array::from_fn(|d| &zp[d..d + n]);
         let lb = &load[..n];
         let o = out.band_mut();
         let o = &mut o[..n];
         for i in 0..n {
-            let s = a0[i] * x0[i] + a1[i] * x1[i] + a2[i] * x2[i] + a3[i] * x3[i];
-            let s = s + a4[i] * x4[i] + a5[i] * x5[i] + a6[i] * x6[i];
-            let t = b0[i] * z0[i] + b1[i] * z1[i] + b2[i] * z2[i] + b3[i] * z3[i];
-            let t = t + b4[i] * z4[i] + b5[i] * z5[i] + b6[i] * z6[i];
+            let s = ad[i] * x0[i] + a1[i] * xp1[i] + a2[i] * xp2[i] + a3[i] * xp3[i];
+            let s = s + a1l[i] * xm1[i] + a2l[i] * xm2[i] + a3l[i] * xm3[i];
+            let t = bd[i] * z0[i] + b1[i] * zp1[i] + b2[i] * zp2[i] + b3[i] * zp3[i];
+            let t = t + b1l[i] * zm1[i] + b2l[i] * zm2[i] + b3l[i] * zm3[i];
             o[i] = c * lb[i] - s - t;
         }
         if nb == 0 {

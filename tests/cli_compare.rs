@@ -2,6 +2,8 @@
 //! is 0.9 times the simulated tip on the simulation's own grid must give correlation 1 and
 //! relative errors of exactly 1/9 (extremes and pointwise); bad input exits 2 naming the file.
 
+mod common;
+
 use std::io::Write;
 use std::process::Command;
 
@@ -37,12 +39,7 @@ fn json_has_the_papers_metrics_with_hand_values() {
         .args(["--speed", "6", "--format", "json"])
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = common::success_json(&out);
     let get = |k: &str| {
         v[k].as_f64()
             .unwrap_or_else(|| panic!("key {k} missing: {v}"))

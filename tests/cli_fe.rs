@@ -1,6 +1,8 @@
 //! The FE options of the binary: `modes --format json`, `run --method both --format json`
 //! (summary and suffixed time-series columns), and a bad `--elements` (exit 2, no output).
 
+mod common;
+
 use std::process::Command;
 
 fn boomdyn() -> Command {
@@ -16,12 +18,7 @@ fn modes_json_lists_fe_beside_closed_form() {
         .args(["modes", "--count", "4", "--format", "json"])
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = common::success_json(&out);
     let modes = v["modes"].as_array().unwrap();
     assert_eq!(modes.len(), 4);
     for (k, m) in modes.iter().enumerate() {
@@ -55,12 +52,7 @@ fn run_both_reports_fe_and_the_comparison() {
         .arg(dir.path())
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = common::success_json(&out);
     for key in [
         "tip_abs",
         "tip_rel",

@@ -2,6 +2,8 @@
 //! record without enough oscillations, or with time going backwards, exits 2 naming the file
 //! and the rule.
 
+mod common;
+
 use std::io::Write;
 use std::process::Command;
 
@@ -43,12 +45,7 @@ fn json_reports_damping_and_frequency_for_both_methods() {
     let (csv, d) = write_decay(dir.path());
     for method in ["log-decrement", "fit"] {
         let out = identify(&csv, method);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let v = common::success_json(&out);
         let z = v["damping_ratio"].as_f64().expect("damping_ratio");
         let f = v["frequency_hz"].as_f64().expect("frequency_hz");
         assert_eq!(v["method"], method);

@@ -1,6 +1,8 @@
 //! `boomdyn run --solver modal`: the modal fast path agrees with the Newmark FE run on the
 //! default model (the tip's extrema), and refuses the coupled model (exit 2).
 
+mod common;
+
 use std::process::Command;
 
 fn boomdyn() -> Command {
@@ -28,12 +30,7 @@ fn tip_extrema(solver: &str) -> (f64, f64) {
         ])
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = common::success_json(&out);
     let tip = &v["methods"]["fe"]["tip_rel"];
     (tip["max"].as_f64().unwrap(), tip["min"].as_f64().unwrap())
 }

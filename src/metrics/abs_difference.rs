@@ -8,18 +8,7 @@ use super::error::MetricsError;
 
 /// `max|a - b| / max|b|` for `a` simulated and `b` measured (same grid, `b` not all zero).
 pub fn max_abs_diff_over_peak(simulated: &[f64], measured: &[f64]) -> Result<f64, MetricsError> {
-    if simulated.len() != measured.len() {
-        return Err(MetricsError::LengthMismatch {
-            left: simulated.len(),
-            right: measured.len(),
-        });
-    }
-    if simulated.is_empty() {
-        return Err(MetricsError::TooFewSamples {
-            found: 0,
-            required: 1,
-        });
-    }
+    super::series::check_paired(simulated, measured, 1)?;
     let peak = measured.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     if peak == 0.0 {
         return Err(MetricsError::Constant { which: "measured" });

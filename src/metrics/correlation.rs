@@ -10,18 +10,7 @@ use super::error::MetricsError;
 /// Pearson correlation of `a` (simulated) and `b` (measured), equal lengths, at least two
 /// samples, neither constant.
 pub fn pearson_correlation(a: &[f64], b: &[f64]) -> Result<f64, MetricsError> {
-    if a.len() != b.len() {
-        return Err(MetricsError::LengthMismatch {
-            left: a.len(),
-            right: b.len(),
-        });
-    }
-    if a.len() < 2 {
-        return Err(MetricsError::TooFewSamples {
-            found: a.len(),
-            required: 2,
-        });
-    }
+    super::series::check_paired(a, b, 2)?;
     let n = a.len() as f64;
     let mean_a = a.iter().sum::<f64>() / n;
     let mean_b = b.iter().sum::<f64>() / n;

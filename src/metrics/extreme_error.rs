@@ -49,18 +49,7 @@ pub fn extreme_value_error(
     simulated: &[f64],
     measured: &[f64],
 ) -> Result<ExtremeValueError, MetricsError> {
-    if simulated.len() != measured.len() {
-        return Err(MetricsError::LengthMismatch {
-            left: simulated.len(),
-            right: measured.len(),
-        });
-    }
-    if simulated.is_empty() {
-        return Err(MetricsError::TooFewSamples {
-            found: 0,
-            required: 1,
-        });
-    }
+    super::series::check_paired(simulated, measured, 1)?;
     let max_of = |x: &[f64]| x.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let min_of = |x: &[f64]| x.iter().copied().fold(f64::INFINITY, f64::min);
     let (simulated_max, simulated_min) = (max_of(simulated), min_of(simulated));

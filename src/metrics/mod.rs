@@ -41,5 +41,5 @@ pub use peaks::{
 };
 pub use period::{dominant_period, upward_zero_crossings};
 pub use resample::{align_onto_grid, AlignedSeries};
-pub use series::{check_series, mean_interval};
+pub use series::{check_paired, check_series, mean_interval};
 pub use settling::{settling_time, SETTLING_FRACTION};

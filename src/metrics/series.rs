@@ -5,18 +5,7 @@ use super::error::MetricsError;
 
 /// Checks `t` and `x` against the rules above (`required` samples at least).
 pub fn check_series(t: &[f64], x: &[f64], required: usize) -> Result<(), MetricsError> {
-    if t.len() != x.len() {
-        return Err(MetricsError::LengthMismatch {
-            left: t.len(),
-            right: x.len(),
-        });
-    }
-    if t.len() < required {
-        return Err(MetricsError::TooFewSamples {
-            found: t.len(),
-            required,
-        });
-    }
+    check_paired(t, x, required)?;
     for (index, (&ti, &xi)) in t.iter().zip(x).enumerate() {
         if !ti.is_finite() || !xi.is_finite() {
             return Err(MetricsError::NonFinite { index });
@@ -24,6 +13,23 @@ pub fn check_series(t: &[f64], x: &[f64], required: usize) -> Result<(), Metrics
         if index > 0 && ti <= t[index - 1] {
             return Err(MetricsError::NonIncreasingTime { index });
         }
+    }
+    Ok(())
+}
+
+/// Checks two series compared sample by sample: equal lengths, `required` samples at least.
+pub fn check_paired(a: &[f64], b: &[f64], required: usize) -> Result<(), MetricsError> {
+    if a.len() != b.len() {
+        return Err(MetricsError::LengthMismatch {
+            left: a.len(),
+            right: b.len(),
+        });
+    }
+    if a.len() < required {
+        return Err(MetricsError::TooFewSamples {
+            found: a.len(),
+            required,
+        });
     }
     Ok(())
 }

@@ -8,7 +8,7 @@ use boomdyn::chassis::CrossingConfig;
 use boomdyn::excitation::PiecewiseLinear;
 use boomdyn::fe::{Coupling, DampingModel, FeRequest, FrequencyTable, MassKind, Solver};
 use boomdyn::model::{Model, KMH_TO_M_PER_S};
-use boomdyn::run::{ExcitationRequest, Method, RunRequest};
+use boomdyn::run::{ExcitationRequest, Method, RapierInput, RunRequest};
 use boomdyn::{Error, InputError};
 
 /// Dynamics of a boom sprayer crossing an obstacle: boom tip motion from the seed paper's
@@ -203,7 +203,7 @@ pub struct ModesArgs {
     #[arg(long, value_name = "FILE")]
     pub model: Option<PathBuf>,
     /// Number of FE elements.
-    #[arg(long, value_name = "N", default_value_t = boomdyn::fe::simulate::DEFAULT_ELEMENTS)]
+    #[arg(long, value_name = "N", default_value_t = boomdyn::fe::DEFAULT_ELEMENTS)]
     pub elements: usize,
     /// Number of modes listed.
     #[arg(long, value_name = "N", default_value_t = 10)]
@@ -281,7 +281,7 @@ pub struct RunArgs {
     #[arg(long, value_name = "ALPHA", default_value_t = boomdyn::fe::newmark::DEFAULT_HHT_ALPHA, allow_negative_numbers = true)]
     pub hht_alpha: f64,
     /// FE elements per boom.
-    #[arg(long, value_name = "N", default_value_t = boomdyn::fe::simulate::DEFAULT_ELEMENTS)]
+    #[arg(long, value_name = "N", default_value_t = boomdyn::fe::DEFAULT_ELEMENTS)]
     pub elements: usize,
     /// FE coupling to the sprayer.
     #[arg(long, value_enum, default_value_t = CouplingArg::OneWay)]
@@ -361,6 +361,15 @@ impl RunArgs {
         };
         r.fe = self.fe_request();
         boomdyn::run::validate_request(&r)?;
+        let rapier_input = match self.excitation {
+            ExcitationKind::Pulse => None,
+            ExcitationKind::Rapier => Some(RapierInput::RoadEquivalent),
+            ExcitationKind::RapierTyreForce => Some(RapierInput::TyreForce),
+        };
+        if let Some(input) = rapier_input {
+            // replaces the pulse only after the pulse force (if any) passed its check
+            r.excitation = ExcitationRequest::Rapier { input };
+        }
         Ok(r)
     }
 }

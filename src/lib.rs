@@ -30,6 +30,8 @@ pub mod closed_form;
 pub mod error;
 pub mod excitation;
 pub mod fe;
+pub mod grid;
+pub mod lti;
 pub mod metrics;
 pub mod model;
 pub mod output;

@@ -9,7 +9,7 @@ use clap::Parser;
 
 use boomdyn::Error;
 use cli::{
-    Cli, Command, CompareArgs, ExcitationKind, Format, IdentifyDampingArgs, ModesArgs,
+    Cli, Command, CompareArgs, Format, IdentifyDampingArgs, ModesArgs,
     ObstacleArgs, RunArgs, SweepArgs, ValidateArgs,
 };
 
@@ -38,16 +38,7 @@ fn main() -> ExitCode {
 
 fn run(args: &RunArgs) -> Result<(), Error> {
     let model = boomdyn::model::load_model(args.model.as_deref())?;
-    let mut request = args.request(&model)?;
-    let rapier_input = match args.excitation {
-        ExcitationKind::Pulse => None,
-        ExcitationKind::Rapier => Some(boomdyn::chassis::RapierInput::RoadEquivalent),
-        ExcitationKind::RapierTyreForce => Some(boomdyn::chassis::RapierInput::TyreForce),
-    };
-    if let Some(input) = rapier_input {
-        request.excitation =
-            boomdyn::chassis::rapier_excitation(&model, request.speed, request.duration, input)?;
-    }
+    let request = args.request(&model)?;
     let result = boomdyn::run::run(&model, &request)?;
     if let Some(report) = &result.summary.fe {
         for w in &report.warnings {
@@ -114,7 +105,7 @@ fn sweep(args: &SweepArgs) -> Result<(), Error> {
     let settings = boomdyn::sweep::SweepSettings {
         modes: check_modes(cl, "--modes", args.modes.unwrap_or(model.simulation.modes))?,
         dt,
-        steps: (duration / dt - 1e-9).ceil().max(1.0) as usize,
+        steps: boomdyn::grid::TimeGrid::covering(dt, duration).steps,
         threads: args.threads,
         progress: true,
     };

@@ -8,10 +8,12 @@
 
 use std::path::PathBuf;
 
+use crate::chassis::{run_crossing, CrossingConfig};
 use crate::closed_form::{Cascade, CascadeParameters, CascadeResponse, PulseEvaluation};
 use crate::error::{Error, InputError};
 use crate::excitation::{Excitation, PiecewiseLinear, RectangularPulse};
 use crate::fe::{FeRequest, FeResponse};
+use crate::grid::TimeGrid;
 use crate::model::{self, Model, KMH_TO_M_PER_S};
 use crate::output::{ExcitationSummary, MethodSummary, Methods, ModeSummary, Summary, Table};
 
@@ -30,17 +32,12 @@ pub enum ExcitationRequest {
         /// The record.
         record: PiecewiseLinear,
     },
-    /// The front-axle dynamic tyre force of the rapier chassis crossing the obstacle
-    /// ([`crate::chassis`]), built by [`crate::chassis::rapier_excitation`].
+    /// A front-axle force of the rapier chassis crossing the obstacle ([`crate::chassis`]) at
+    /// the run's speed, over the run's duration, at the chassis' default step: the run turns
+    /// the [`crate::chassis::Crossing`] into a force record ([`rapier_record`]).
     Rapier {
-        /// Forward speed of the crossing, m/s.
-        speed: f64,
-        /// rapier step, s.
-        dt: f64,
         /// Which force of the crossing drives the cascade.
-        input: crate::chassis::RapierInput,
-        /// The force record, N.
-        record: PiecewiseLinear,
+        input: RapierInput,
     },
     /// A boom-root acceleration record (`t,accel`).
     BaseAcceleration {
@@ -49,6 +46,34 @@ pub enum ExcitationRequest {
         /// The record.
         record: PiecewiseLinear,
     },
+}
+
+/// Which rapier force drives the cascade.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RapierInput {
+    /// `F_dyn + k1 y1 + c1 y1'`: the cascade's axle then moves as rapier's does
+    /// ([`crate::chassis::Crossing::front_road_equivalent_record`]).
+    RoadEquivalent,
+    /// The dynamic tyre force itself, as PHYSICS.md words it (it passes the tyre twice).
+    TyreForce,
+}
+
+/// The force record of the rapier chassis crossing at `speed` (m/s) over `duration` (s, plus
+/// one step so that the record covers the run's last sample), at the chassis' default step.
+pub fn rapier_record(
+    model: &Model,
+    speed: f64,
+    duration: f64,
+    input: RapierInput,
+) -> Result<PiecewiseLinear, Error> {
+    let mut config = CrossingConfig::defaults(model, speed);
+    config.duration = duration + config.dt;
+    let crossing = run_crossing(model, &config)?;
+    Ok(match input {
+        RapierInput::RoadEquivalent => crossing.front_road_equivalent_record(model),
+        RapierInput::TyreForce => crossing.front_dynamic_record(),
+    })
 }
 
 /// Which models a run solves.
@@ -98,12 +123,14 @@ impl RunRequest {
 
     /// Number of output steps (the grid is `k dt`, k = 0..=steps, covering the duration).
     pub fn steps(&self) -> usize {
-        (self.duration / self.dt - 1e-9).ceil().max(1.0) as usize
+        self.grid().steps
+    }
+
+    /// The output grid.
+    pub fn grid(&self) -> TimeGrid {
+        TimeGrid::covering(self.dt, self.duration)
     }
 }
-
-/// Largest number of output samples accepted (keeps a mistyped dt from filling the disk).
-pub const MAX_SAMPLES: usize = 50_000_000;
 
 /// Checks the request's numbers against the rules (named by CLI option).
 pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
@@ -155,15 +182,7 @@ pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
             ));
         }
     }
-    if request.duration / request.dt > MAX_SAMPLES as f64 {
-        return Err(InputError::invalid(
-            src,
-            "--dt",
-            request.dt,
-            format!("duration / dt must not exceed {MAX_SAMPLES} samples"),
-        ));
-    }
-    Ok(())
+    TimeGrid::check_samples(src, "--dt", request.dt, request.duration)
 }
 
 /// A run's responses and summary.
@@ -183,7 +202,7 @@ pub struct RunResult {
 pub fn build_excitation(
     model: &Model,
     request: &RunRequest,
-) -> Result<(Excitation, ExcitationSummary), InputError> {
+) -> Result<(Excitation, ExcitationSummary), Error> {
     Ok(match &request.excitation {
         ExcitationRequest::Pulse { force } => {
             let amplitude = match force {
@@ -209,19 +228,19 @@ pub fn build_excitation(
             Excitation::Force(record.clone()),
             record_summary("force_record", path),
         ),
-        ExcitationRequest::Rapier {
-            speed,
-            record,
-            input,
-            ..
-        } => (
-            Excitation::Force(record.clone()),
+        ExcitationRequest::Rapier { input } => (
+            Excitation::Force(rapier_record(
+                model,
+                request.speed,
+                request.duration,
+                *input,
+            )?),
             ExcitationSummary {
                 kind: match input {
-                    crate::chassis::RapierInput::RoadEquivalent => "rapier".into(),
-                    crate::chassis::RapierInput::TyreForce => "rapier_tyre_force".into(),
+                    RapierInput::RoadEquivalent => "rapier".into(),
+                    RapierInput::TyreForce => "rapier_tyre_force".into(),
                 },
-                speed_kmh: Some(speed / KMH_TO_M_PER_S),
+                speed_kmh: Some(request.speed / KMH_TO_M_PER_S),
                 pulse_force_n: None,
                 pulse_duration_s: None,
                 file: None,

@@ -7,13 +7,14 @@
 //! height above its static height. Sample `k` is the state at `t = k dt` and the tyre force
 //! acting from it over the next step.
 
+use super::history::AxleHistory;
 use super::summary::{AxleSummary, CrossingSummary};
 use super::world::{ChassisWorld, WorldOptions};
 use crate::error::{Error, InputError};
 use crate::excitation::PiecewiseLinear;
 use crate::model::{self, Model, KMH_TO_M_PER_S};
 use crate::output::Table;
-use crate::run::ExcitationRequest;
+use crate::grid::TimeGrid;
 
 /// Default rapier step, s.
 ///
@@ -55,25 +56,14 @@ impl CrossingConfig {
 
     /// Number of steps (the samples are `k dt`, k = 0..=steps).
     pub fn steps(&self) -> usize {
-        (self.duration / self.dt - 1e-9).ceil().max(1.0) as usize
+        TimeGrid::covering(self.dt, self.duration).steps
     }
 
     /// Checks the numbers (named by CLI option).
     pub fn validate(&self) -> Result<(), InputError> {
         super::world::validate_options(&self.world_options())?;
         model::check_duration("command line", "--duration", self.duration)?;
-        if self.duration / self.dt > crate::run::MAX_SAMPLES as f64 {
-            return Err(InputError::invalid(
-                "command line",
-                "--dt",
-                self.dt,
-                format!(
-                    "duration / dt must not exceed {} samples",
-                    crate::run::MAX_SAMPLES
-                ),
-            ));
-        }
-        Ok(())
+        TimeGrid::check_samples("command line", "--dt", self.dt, self.duration)
     }
 
     fn world_options(&self) -> WorldOptions {
@@ -91,40 +81,6 @@ pub fn default_duration(model: &Model, speed: f64) -> f64 {
     let h = model.obstacle.height.min(r);
     let climb = (r * r - (r - h) * (r - h)).sqrt();
     (model.chassis.wheelbase + 2.0 * climb + model.obstacle.length) / speed + SETTLE_TIME
-}
-
-/// Force and displacement histories of one axle, sampled at the crossing's times. SI.
-#[derive(Debug, Clone, PartialEq)]
-pub struct AxleHistory {
-    /// Static load (both tyres), N.
-    pub static_load: f64,
-    /// Vertical tyre force (both tyres), N.
-    pub force_total: Vec<f64>,
-    /// `force_total - static_load`, N.
-    pub force_dynamic: Vec<f64>,
-    /// Forward (x) tyre force (both tyres), N: negative while climbing.
-    pub force_longitudinal: Vec<f64>,
-    /// Mean hub height above its static height, m.
-    pub axle_y: Vec<f64>,
-}
-
-impl AxleHistory {
-    fn new(static_load: f64, capacity: usize) -> Self {
-        Self {
-            static_load,
-            force_total: Vec::with_capacity(capacity),
-            force_dynamic: Vec::with_capacity(capacity),
-            force_longitudinal: Vec::with_capacity(capacity),
-            axle_y: Vec::with_capacity(capacity),
-        }
-    }
-
-    fn push(&mut self, force: [f64; 2], y: f64) {
-        self.force_total.push(force[1]);
-        self.force_dynamic.push(force[1] - self.static_load);
-        self.force_longitudinal.push(force[0]);
-        self.axle_y.push(y);
-    }
 }
 
 /// A crossing's histories and summary.
@@ -238,38 +194,4 @@ pub fn run_crossing(model: &Model, config: &CrossingConfig) -> Result<Crossing, 
         rear,
         summary,
     })
-}
-
-/// The run excitation of the rapier chassis: the front-axle dynamic force of a crossing at
-/// `speed` (m/s) over `duration` (s, plus one step so that the record covers the run's last
-/// sample), at the default step.
-pub fn rapier_excitation(
-    model: &Model,
-    speed: f64,
-    duration: f64,
-    input: RapierInput,
-) -> Result<ExcitationRequest, Error> {
-    let mut config = CrossingConfig::defaults(model, speed);
-    config.duration = duration + config.dt;
-    let crossing = run_crossing(model, &config)?;
-    Ok(ExcitationRequest::Rapier {
-        speed,
-        dt: config.dt,
-        input,
-        record: match input {
-            RapierInput::RoadEquivalent => crossing.front_road_equivalent_record(model),
-            RapierInput::TyreForce => crossing.front_dynamic_record(),
-        },
-    })
-}
-
-/// Which rapier force drives the cascade.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum RapierInput {
-    /// `F_dyn + k1 y1 + c1 y1'`: the cascade's axle then moves as rapier's does
-    /// ([`Crossing::front_road_equivalent_record`]).
-    RoadEquivalent,
-    /// The dynamic tyre force itself, as PHYSICS.md words it (it passes the tyre twice).
-    TyreForce,
 }

@@ -5,19 +5,21 @@
 //! - [`terrain`]: ground and step block, contacts of the undeformed tyre circle.
 //! - [`tyre`]: the radial spring-damper tyre law (paper's k1, c1 per wheel).
 //! - [`world`]: the rapier world and one step.
-//! - [`crossing`]: the driven crossing sampled into force histories.
+//! - [`history`]: one axle's sampled force and displacement histories.
+//! - [`crossing`]: the driven crossing sampled into those histories (a [`Crossing`]; the run
+//!   layer turns it into an excitation).
 //! - [`summary`]: peak, impulse and duration per axle.
 
 pub mod crossing;
+pub mod history;
 pub mod layout;
 pub mod summary;
 pub mod terrain;
 pub mod tyre;
 pub mod world;
 
-pub use crossing::{
-    rapier_excitation, run_crossing, AxleHistory, Crossing, CrossingConfig, RapierInput, DEFAULT_DT,
-};
+pub use crossing::{run_crossing, Crossing, CrossingConfig, DEFAULT_DT};
+pub use history::AxleHistory;
 pub use layout::MassLayout;
 pub use summary::{format_crossing_text, AxleSummary, CrossingSummary};
 pub use terrain::{StepBlock, Terrain, TerrainContact};

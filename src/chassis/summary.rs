@@ -15,7 +15,7 @@ use std::fmt::Write;
 
 use serde::Serialize;
 
-use super::crossing::AxleHistory;
+use super::history::AxleHistory;
 use crate::model::Assumption;
 
 /// Fraction of the peak above which the dynamic force counts towards `duration_s`.

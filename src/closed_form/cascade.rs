@@ -17,7 +17,7 @@ use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 use super::cantilever::CantileverMode;
-use super::linear_system::LinearSystem;
+use crate::lti::LinearSystem;
 use crate::error::NumericalError;
 use crate::excitation::Excitation;
 use crate::model::Model;
@@ -134,7 +134,7 @@ impl Cascade {
         steps: usize,
     ) -> Result<Option<CascadeResponse>, NumericalError> {
         let k_end = (pulse.duration / dt).round();
-        if (pulse.duration - k_end * dt).abs() > super::linear_system::GRID_SNAP_TOLERANCE * dt {
+        if (pulse.duration - k_end * dt).abs() > crate::lti::GRID_SNAP_TOLERANCE * dt {
             return Ok(None);
         }
         let k_end = k_end as usize;

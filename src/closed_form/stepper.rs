@@ -7,10 +7,10 @@
 //! `s+ = P s + g0 u0 + g1 (u1 - u0)/h`, `m_i+ = Q_i s + R_i m_i + ...`,
 //!
 //! about `16 + 12 N` multiply-adds for N modes instead of `(4 + 2N)^2` (dense). The blocks are
-//! cut from the same matrix exponential as [`super::LinearSystem::propagator`]; the entries
+//! cut from the same matrix exponential as [`crate::lti::LinearSystem::propagator`]; the entries
 //! outside the pattern are zero in exact arithmetic and are dropped.
 
-use super::linear_system::LinearSystem;
+use crate::lti::LinearSystem;
 
 /// Mode block of the propagator: rows `(q_i, q_i')`, columns `(s, q_i, q_i')`.
 #[derive(Debug, Clone, Copy)]

@@ -17,7 +17,7 @@
 //! the profile Cholesky has no fill outside the profile.
 
 use super::boom::DampedBoom;
-use super::profile::SymmetricProfile;
+use super::linalg::SymmetricProfile;
 use super::system::LinearDynamics;
 use crate::closed_form::CascadeParameters;
 

@@ -11,8 +11,8 @@
 
 use serde::Serialize;
 
-use super::modal::ModalBasis;
-use super::profile::SymmetricProfile;
+use super::eigen::ModalBasis;
+use super::linalg::SymmetricProfile;
 use crate::error::InputError;
 
 /// Rayleigh coefficients of `C = a M + b K`.

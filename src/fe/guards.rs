@@ -4,7 +4,7 @@
 //! adaptive solver picks its own steps and the modal recursion is exact per mode: neither needs
 //! the guard.
 
-use super::simulate::Solver;
+use super::request::Solver;
 
 /// Fewest steps per period for a mode to count as resolved.
 pub const MIN_STEPS_PER_PERIOD: f64 = 20.0;

@@ -14,7 +14,7 @@
 use serde::Serialize;
 
 use super::element::{element_mass, element_stiffness, element_uniform_load, MassKind};
-use super::profile::SymmetricProfile;
+use super::linalg::SymmetricProfile;
 use crate::model::BeamSection;
 
 /// Half-bandwidth of the assembled beam matrices (two DOFs per node, neighbour nodes only).

@@ -9,31 +9,31 @@
 //! -> [`simulate`] (the response a run reports), with [`guards`] checking the step.
 
 pub mod adaptive;
-pub mod banded;
 pub mod boom;
 pub mod coupled;
 pub mod damping;
+pub mod eigen;
 pub mod element;
 pub mod frequency_table;
 pub mod guards;
+pub mod linalg;
 pub mod mesh;
 pub mod modal;
 pub mod modal_stepper;
 pub mod newmark;
 pub mod one_way;
-pub mod profile;
+pub mod request;
 pub mod simulate;
-pub mod subspace;
 pub mod system;
 
 pub use damping::{DampingModel, Rayleigh};
 pub use element::MassKind;
 pub use frequency_table::{frequency_table, FrequencyRow, FrequencyTable};
 pub use mesh::{BeamMesh, ClampedBeam};
-pub use modal::{
-    beam_modes, beam_modes_lowest, beam_modes_up_to, solve_modes, BeamMode, BeamModes, ModalBasis,
-};
+pub use eigen::{solve_modes, ModalBasis};
+pub use modal::{beam_modes, beam_modes_lowest, beam_modes_up_to, BeamMode, BeamModes};
 pub use newmark::{NewmarkParameters, NewmarkStepper};
-pub use profile::{ProfileCholesky, SymmetricProfile};
-pub use simulate::{Coupling, FeRequest, FeResponse, Solver};
+pub use linalg::{ProfileCholesky, SymmetricProfile};
+pub use request::{Coupling, FeRequest, Solver, DEFAULT_ELEMENTS};
+pub use simulate::{FeReport, FeResponse};
 pub use system::{LinearDynamics, SampledInput};

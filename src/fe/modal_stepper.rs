@@ -25,7 +25,7 @@
 use super::boom::DampedBoom;
 use super::guards::MIN_STEPS_PER_PERIOD;
 use super::system::SampledInput;
-use crate::closed_form::LinearSystem;
+use crate::lti::LinearSystem;
 use crate::error::NumericalError;
 use nalgebra::{DMatrix, DVector};
 

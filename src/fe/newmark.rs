@@ -17,13 +17,13 @@
 //! [`NewmarkStepper::new`]; [`NewmarkStepper::step`] does two matrix-vector products and one
 //! factored solve, with no allocation. When the matrices are a band of half-bandwidth 3 with
 //! a few dense trailing rows (the one-way and the coupled boom with Rayleigh damping), the
-//! step runs on [`super::banded`]'s contiguous kernels (`L D L^T`, fused `C v + K u`);
+//! step runs on [`super::linalg::banded`]'s contiguous kernels (`L D L^T`, fused `C v + K u`);
 //! otherwise (modal damping: a dense `C`) on the profile Cholesky.
 
 use serde::Serialize;
 
-use super::banded::{BandVector, BandedBordered, BandedLdl};
-use super::profile::ProfileCholesky;
+use super::linalg::{BandVector, BandedBordered, BandedLdl};
+use super::linalg::ProfileCholesky;
 use super::system::{LinearDynamics, SampledInput};
 use crate::error::{InputError, NumericalError};
 

@@ -1,14 +1,13 @@
 //! Running one validation case: a model at a speed, by each method that applies, through the
 //! same library call as `boomdyn run`.
 
-use crate::chassis::{rapier_excitation, RapierInput};
 use crate::closed_form::{Cascade, CascadeParameters, CascadeResponse, PulseEvaluation};
 use crate::error::Error;
 use crate::excitation::{Excitation, RectangularPulse};
 use crate::fe::{Coupling, DampingModel, FeRequest, FeResponse, Solver};
 use crate::metrics;
 use crate::model::Model;
-use crate::run::{self, ExcitationRequest, Method, RunRequest, RunResult};
+use crate::run::{self, ExcitationRequest, Method, RapierInput, RunRequest, RunResult};
 
 /// Output step of the validation runs, s (the model default).
 pub const DT: f64 = 1e-3;
@@ -86,8 +85,9 @@ pub fn run_both_at(
     request.method = Method::Both;
     request.fe = fe;
     if drive == Drive::Rapier {
-        request.excitation =
-            rapier_excitation(model, speed, DURATION, RapierInput::RoadEquivalent)?;
+        request.excitation = ExcitationRequest::Rapier {
+            input: RapierInput::RoadEquivalent,
+        };
     } else {
         request.excitation = ExcitationRequest::Pulse { force: None };
     }

@@ -1,5 +1,5 @@
 //! The lowest modes of `K phi = w^2 M phi` by subspace iteration (Bathe's method), for
-//! meshes too large for the dense eigensolver of [`super::modal::solve_modes`].
+//! meshes too large for the dense eigensolver of [`super::solve_modes`].
 //!
 //! With `p` trial vectors `X` (columns), one iteration is
 //!
@@ -14,13 +14,13 @@
 //! Cost per iteration: `O(p n)` for the solves and `O(p^2 n)` for the projections: linear in
 //! the mesh, where the dense solver is cubic.
 
-use super::modal::{solve_modes, ModalBasis};
-use super::profile::SymmetricProfile;
+use super::super::linalg::SymmetricProfile;
+use super::dense::{solve_modes, ModalBasis};
 use crate::error::NumericalError;
 
 /// Relative change of each wanted `w_i^2` between iterations below which it counts as
 /// converged (the Ritz value's error is then about its square, far below the rounding of
-/// `K`; [`super::modal::beam_modes_lowest`] refines it further by the Rayleigh quotient).
+/// `K`; [`crate::fe::beam_modes_lowest`] refines it further by the Rayleigh quotient).
 pub const SUBSPACE_TOLERANCE: f64 = 1e-12;
 
 /// Iterations before giving up.

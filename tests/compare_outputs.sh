@@ -8,10 +8,14 @@
 # stdout, stderr and output file. The only exception: the timing part ("in X s (Y cases/s)") of
 # the `sweep` stdout line. Exit 0 when everything is identical, 1 otherwise.
 set -u
-OLD=$(realpath "$1")
-NEW=$(realpath "$2")
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
+# Both copies named `boomdyn`, so that messages quoting the program name agree.
+mkdir -p "$WORK/bin-old" "$WORK/bin-new"
+cp "$1" "$WORK/bin-old/boomdyn"
+cp "$2" "$WORK/bin-new/boomdyn"
+OLD=$WORK/bin-old/boomdyn
+NEW=$WORK/bin-new/boomdyn
 
 # Fixtures: deterministic text, written by awk (independent of either binary).
 awk 'BEGIN { print "t,x"; for (i = 0; i < 5000; i++) { t = i * 0.002;
@@ -58,7 +62,7 @@ for entry in "${CASES[@]}"; do
     # shellcheck disable=SC2086
     "$bin" ${args//OUT/$dir/out} >"$dir/stdout" 2>"$dir/stderr"
     echo "$?" >"$dir/exit_code"
-    sed -i "s#$dir#DIR#g; s#$(basename "$bin")#BIN#g" "$dir/stdout" "$dir/stderr"
+    sed -i "s#$dir#DIR#g" "$dir/stdout" "$dir/stderr"
     if [ "$name" = sweep ]; then
       sed -i -E 's/ in [0-9.]+ s \([0-9]+ cases\/s\)/ in T/' "$dir/stdout"
       : >"$dir/stderr" # progress bar

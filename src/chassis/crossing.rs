@@ -12,9 +12,8 @@ use super::summary::{AxleSummary, CrossingSummary};
 use super::world::{ChassisWorld, WorldOptions};
 use crate::error::{Error, InputError};
 use crate::excitation::PiecewiseLinear;
-use crate::model::{self, Model, KMH_TO_M_PER_S};
-use crate::output::Table;
 use crate::grid::TimeGrid;
+use crate::model::{self, Model, KMH_TO_M_PER_S};
 
 /// Default rapier step, s.
 ///
@@ -97,16 +96,6 @@ pub struct Crossing {
 }
 
 impl Crossing {
-    /// The `obstacle.csv` table: `t, force_total, force_dynamic, axle_y` of the front axle.
-    pub fn table(&self) -> Table {
-        let mut t = Table::new();
-        t.push("t", self.time.clone());
-        t.push("force_total", self.front.force_total.clone());
-        t.push("force_dynamic", self.front.force_dynamic.clone());
-        t.push("axle_y", self.front.axle_y.clone());
-        t
-    }
-
     /// The front-axle dynamic tyre force as a record (`t, force`).
     pub fn front_dynamic_record(&self) -> PiecewiseLinear {
         PiecewiseLinear::new(self.time.clone(), self.front.force_dynamic.clone())

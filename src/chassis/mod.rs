@@ -21,7 +21,7 @@ pub mod world;
 pub use crossing::{run_crossing, Crossing, CrossingConfig, DEFAULT_DT};
 pub use history::AxleHistory;
 pub use layout::MassLayout;
-pub use summary::{format_crossing_text, AxleSummary, CrossingSummary};
+pub use summary::{AxleSummary, CrossingSummary};
 pub use terrain::{StepBlock, Terrain, TerrainContact};
 pub use tyre::TyreLaw;
 pub use world::{AxleForces, ChassisWorld, WorldOptions};

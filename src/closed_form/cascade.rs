@@ -17,9 +17,9 @@ use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 use super::cantilever::CantileverMode;
-use crate::lti::LinearSystem;
 use crate::error::NumericalError;
 use crate::excitation::Excitation;
+use crate::lti::LinearSystem;
 use crate::model::Model;
 
 /// Physical parameters of the cascade, SI.

@@ -8,8 +8,8 @@ pub mod cascade;
 pub mod sdof;
 pub mod stepper;
 
+pub use crate::lti::LinearSystem;
 pub use cantilever::{cantilever_modes, cantilever_root, mode_shape, CantileverMode};
 pub use cascade::{Cascade, CascadeParameters, CascadeResponse, PulseEvaluation};
-pub use crate::lti::LinearSystem;
 pub use sdof::Sdof;
 pub use stepper::CascadeStepper;

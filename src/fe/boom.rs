@@ -4,9 +4,9 @@
 use serde::Serialize;
 
 use super::damping::{modal_damping_matrix, DampingModel, Rayleigh};
+use super::linalg::SymmetricProfile;
 use super::mesh::{BeamMesh, ClampedBeam};
 use super::modal::{beam_modes_up_to, BeamModes, DENSE_MODAL_MAX_DOFS};
-use super::linalg::SymmetricProfile;
 use crate::error::{Error, NumericalError};
 
 /// Largest number of elements accepted for a boom. Up to [`DENSE_MODAL_MAX_DOFS`] / 2

@@ -27,13 +27,13 @@ pub mod simulate;
 pub mod system;
 
 pub use damping::{DampingModel, Rayleigh};
+pub use eigen::{solve_modes, ModalBasis};
 pub use element::MassKind;
 pub use frequency_table::{frequency_table, FrequencyRow, FrequencyTable};
+pub use linalg::{ProfileCholesky, SymmetricProfile};
 pub use mesh::{BeamMesh, ClampedBeam};
-pub use eigen::{solve_modes, ModalBasis};
 pub use modal::{beam_modes, beam_modes_lowest, beam_modes_up_to, BeamMode, BeamModes};
 pub use newmark::{NewmarkParameters, NewmarkStepper};
-pub use linalg::{ProfileCholesky, SymmetricProfile};
 pub use request::{Coupling, FeRequest, Solver, DEFAULT_ELEMENTS};
 pub use simulate::{FeReport, FeResponse};
 pub use system::{LinearDynamics, SampledInput};

@@ -25,8 +25,8 @@
 use super::boom::DampedBoom;
 use super::guards::MIN_STEPS_PER_PERIOD;
 use super::system::SampledInput;
-use crate::lti::LinearSystem;
 use crate::error::NumericalError;
+use crate::lti::LinearSystem;
 use nalgebra::{DMatrix, DVector};
 
 /// Largest truncated static share of the tip, relative to the static tip deflection, that

@@ -22,8 +22,8 @@
 
 use serde::Serialize;
 
-use super::linalg::{BandVector, BandedBordered, BandedLdl};
 use super::linalg::ProfileCholesky;
+use super::linalg::{BandVector, BandedBordered, BandedLdl};
 use super::system::{LinearDynamics, SampledInput};
 use crate::error::{InputError, NumericalError};
 

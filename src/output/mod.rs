@@ -1,12 +1,18 @@
-//! Output: CSV time series, the JSON summary, and writing them to a folder safely.
+//! Output: every table and text the commands print or write: CSV time series, the JSON
+//! summaries, the terminal texts of `run`, `compare`, `identify-damping`, `modes` and
+//! `obstacle`, and writing them to a folder safely (atomically).
 
+mod crossing;
 mod metrics_report;
+mod modes;
 mod summary;
 mod text;
 mod timeseries;
 mod write;
 
+pub use crossing::{crossing_table, format_crossing_text};
 pub use metrics_report::{format_compare_text, format_damping_text, CompareReport, DampingReport};
+pub use modes::format_modes_text;
 pub use summary::*;
 pub use text::format_text;
 pub use timeseries::Table;

@@ -1,0 +1,33 @@
+//! `boomdyn obstacle`: the rapier crossing -> axle force histories, summary and `obstacle.csv`.
+
+use crate::cli::{Format, ObstacleArgs};
+use boomdyn::Error;
+
+/// Runs the command.
+pub fn execute(args: &ObstacleArgs) -> Result<(), Error> {
+    let model = boomdyn::model::load_model(args.model.as_deref())?;
+    let config = args.config(&model)?;
+    let crossing = boomdyn::chassis::run_crossing(&model, &config)?;
+    let json = serde_json::to_string_pretty(&crossing.summary).expect("summary serialises");
+    if let Some(dir) = &args.out {
+        let mut csv = Vec::new();
+        boomdyn::output::crossing_table(&crossing)
+            .write_csv(&mut csv)
+            .expect("writing to memory cannot fail");
+        boomdyn::output::write_outputs(
+            dir,
+            &[
+                ("obstacle.csv", csv),
+                ("summary.json", json.clone().into_bytes()),
+            ],
+        )?;
+    }
+    match args.format {
+        Format::Json => println!("{json}"),
+        Format::Text => print!(
+            "{}",
+            boomdyn::output::format_crossing_text(&crossing.summary)
+        ),
+    }
+    Ok(())
+}

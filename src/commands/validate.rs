@@ -1,0 +1,14 @@
+//! `boomdyn validate`: regenerate the validation report (REPORT.md and the plots) into a folder.
+
+use crate::cli::ValidateArgs;
+use boomdyn::Error;
+
+/// Runs the command.
+pub fn execute(args: &ValidateArgs) -> Result<(), Error> {
+    let model = boomdyn::model::load_model(args.model.as_deref())?;
+    let files = boomdyn::validation::generate(&model)?;
+    let refs: Vec<(&str, Vec<u8>)> = files.iter().map(|(n, b)| (n.as_str(), b.clone())).collect();
+    boomdyn::output::write_outputs(&args.out, &refs)?;
+    println!("wrote {} files to {}", files.len(), args.out.display());
+    Ok(())
+}

@@ -27,6 +27,7 @@ pub enum Command {
     /// Drive the sprayer over the obstacle and report the boom tip's motion.
     Run(RunArgs),
     /// Regenerate the validation report (REPORT.md and SVG plots) from the code.
+    #[cfg(feature = "report")]
     Validate(ValidateArgs),
     /// Run many cases (speed, length, section, m2, k2, c2) in parallel, one summary row each.
     Sweep(SweepArgs),

@@ -35,9 +35,11 @@ pub mod lti;
 pub mod metrics;
 pub mod model;
 pub mod output;
+#[cfg(any(test, feature = "testing"))]
 pub mod reference;
+#[cfg(feature = "report")]
+pub mod report;
 pub mod run;
 pub mod sweep;
-pub mod validation;
 
 pub use error::{Error, InputError, NumericalError, Result};

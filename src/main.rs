@@ -15,6 +15,7 @@ use cli::{Cli, Command};
 fn main() -> ExitCode {
     let result = match &Cli::parse().command {
         Command::Run(args) => commands::run::execute(args),
+        #[cfg(feature = "report")]
         Command::Validate(args) => commands::validate::execute(args),
         Command::Sweep(args) => commands::sweep::execute(args),
         Command::Compare(args) => commands::compare::execute(args),

@@ -4,7 +4,7 @@
 //! pulse at a speed, a force record or a base-acceleration record), solve the closed-form
 //! cascade on the output grid, and summarise. The cascade is solved by its exact recursion
 //! (the matrix exponential of one step), which equals the per-sample closed form to rounding
-//! (`tests/cascade_exact.rs`) at a fraction of its cost.
+//! (`tests/it/closed_form/cascade_exact.rs`) at a fraction of its cost.
 
 use std::path::PathBuf;
 

@@ -22,7 +22,7 @@ use crate::model::{self, Model, KMH_TO_M_PER_S};
 /// steps a period (symplectic Euler's phase error `(w dt)^2 / 24` ~ 5e-5). The climb over the
 /// block's edge, the shortest contact feature, lasts `sqrt(R^2 - (R - h)^2) / v` = 0.13 s at
 /// 8 km/h for R = 0.45 m: over a hundred steps. Halving it moves the peak force and impulse by
-/// well under 1 % (tests/chassis_convergence.rs).
+/// well under 1 % (tests/it/chassis/convergence.rs).
 pub const DEFAULT_DT: f64 = 1e-3;
 
 /// Time added after the rear wheels leave the block for the bounce to decay, s: about four

@@ -8,4 +8,5 @@ pub mod modes;
 pub mod obstacle;
 pub mod run;
 pub mod sweep;
+#[cfg(feature = "report")]
 pub mod validate;

@@ -6,7 +6,7 @@ use boomdyn::Error;
 /// Runs the command.
 pub fn execute(args: &ValidateArgs) -> Result<(), Error> {
     let model = boomdyn::model::load_model(args.model.as_deref())?;
-    let files = boomdyn::validation::generate(&model)?;
+    let files = boomdyn::report::generate(&model)?;
     let refs: Vec<(&str, Vec<u8>)> = files.iter().map(|(n, b)| (n.as_str(), b.clone())).collect();
     boomdyn::output::write_outputs(&args.out, &refs)?;
     println!("wrote {} files to {}", files.len(), args.out.display());

@@ -2,8 +2,6 @@
 //! is 0.9 times the simulated tip on the simulation's own grid must give correlation 1 and
 //! relative errors of exactly 1/9 (extremes and pointwise); bad input exits 2 naming the file.
 
-mod common;
-
 use std::io::Write;
 use std::process::Command;
 
@@ -39,7 +37,7 @@ fn json_has_the_papers_metrics_with_hand_values() {
         .args(["--speed", "6", "--format", "json"])
         .output()
         .unwrap();
-    let v = common::success_json(&out);
+    let v = crate::support::success_json(&out);
     let get = |k: &str| {
         v[k].as_f64()
             .unwrap_or_else(|| panic!("key {k} missing: {v}"))

@@ -1,8 +1,6 @@
 //! `boomdyn run` as a user meets it: the default run, its files, and every class of bad input
 //! (exit code 2, a message naming the source, field or line, and the rule; no output files).
 
-mod common;
-
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -81,7 +79,7 @@ fn force_record_drives_the_cascade() {
     )
     .unwrap();
     let out = boomdyn(&["run", "--force", "f.csv", "--format", "json"], dir.path());
-    let v = common::success_json(&out);
+    let v = crate::support::success_json(&out);
     assert_eq!(v["excitation"]["kind"], "force_record");
     assert!(
         v["methods"]["closed_form"]["tip_abs"]["max"]

@@ -4,7 +4,7 @@
 #[test]
 fn committed_report_matches_the_code() {
     let model = boomdyn::model::load_model(None).unwrap();
-    let files = boomdyn::validation::generate(&model).unwrap();
+    let files = boomdyn::report::generate(&model).unwrap();
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("validation");
     for (name, bytes) in &files {
         let committed = std::fs::read(dir.join(name))

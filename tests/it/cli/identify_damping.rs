@@ -2,15 +2,13 @@
 //! record without enough oscillations, or with time going backwards, exits 2 naming the file
 //! and the rule.
 
-mod common;
-
 use std::io::Write;
 use std::process::Command;
 
 use boomdyn::reference::free_decay::{time_grid, FreeDecay};
 
 /// Clean record, both methods: well inside the library's own 1 % acceptance (see
-/// tests/damping_identification.rs), loose enough for decimal CSV round trips.
+/// tests/it/metrics/damping_identification.rs), loose enough for decimal CSV round trips.
 const CLEAN_TOLERANCE: f64 = 1e-3;
 
 fn write_decay(dir: &std::path::Path) -> (std::path::PathBuf, FreeDecay) {
@@ -45,7 +43,7 @@ fn json_reports_damping_and_frequency_for_both_methods() {
     let (csv, d) = write_decay(dir.path());
     for method in ["log-decrement", "fit"] {
         let out = identify(&csv, method);
-        let v = common::success_json(&out);
+        let v = crate::support::success_json(&out);
         let z = v["damping_ratio"].as_f64().expect("damping_ratio");
         let f = v["frequency_hz"].as_f64().expect("frequency_hz");
         assert_eq!(v["method"], method);

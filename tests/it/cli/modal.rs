@@ -1,8 +1,6 @@
 //! `boomdyn run --solver modal`: the modal fast path agrees with the Newmark FE run on the
 //! default model (the tip's extrema), and refuses the coupled model (exit 2).
 
-mod common;
-
 use std::process::Command;
 
 fn boomdyn() -> Command {
@@ -30,7 +28,7 @@ fn tip_extrema(solver: &str) -> (f64, f64) {
         ])
         .output()
         .unwrap();
-    let v = common::success_json(&out);
+    let v = crate::support::success_json(&out);
     let tip = &v["methods"]["fe"]["tip_rel"];
     (tip["max"].as_f64().unwrap(), tip["min"].as_f64().unwrap())
 }

@@ -1,4 +1,4 @@
-//! Helpers shared by the CLI test binaries.
+//! Helpers shared by the integration tests.
 
 use std::process::Output;
 

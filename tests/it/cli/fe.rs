@@ -1,8 +1,6 @@
 //! The FE options of the binary: `modes --format json`, `run --method both --format json`
 //! (summary and suffixed time-series columns), and a bad `--elements` (exit 2, no output).
 
-mod common;
-
 use std::process::Command;
 
 fn boomdyn() -> Command {
@@ -18,7 +16,7 @@ fn modes_json_lists_fe_beside_closed_form() {
         .args(["modes", "--count", "4", "--format", "json"])
         .output()
         .unwrap();
-    let v = common::success_json(&out);
+    let v = crate::support::success_json(&out);
     let modes = v["modes"].as_array().unwrap();
     assert_eq!(modes.len(), 4);
     for (k, m) in modes.iter().enumerate() {
@@ -52,7 +50,7 @@ fn run_both_reports_fe_and_the_comparison() {
         .arg(dir.path())
         .output()
         .unwrap();
-    let v = common::success_json(&out);
+    let v = crate::support::success_json(&out);
     for key in [
         "tip_abs",
         "tip_rel",

@@ -1,0 +1,6 @@
+//! The closed form: cantilever roots and modes, the SDOF stage and the exact cascade.
+
+mod cantilever_modes;
+mod cantilever_roots;
+mod cascade_exact;
+mod sdof_closed_form;

@@ -1,0 +1,15 @@
+//! The FE boom: element, statics, modes, integrators (Newmark, HHT, diffsol, modal), one-way and coupled.
+
+mod banded_kernels;
+mod base_motion;
+mod convergence;
+mod coupled;
+mod diffsol;
+mod element;
+mod hht;
+mod large_mesh;
+mod modal_superposition;
+mod newmark_energy;
+mod one_way;
+mod peer_problem;
+mod static_deflection;

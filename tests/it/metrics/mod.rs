@@ -1,0 +1,3 @@
+//! Metrics: damping identification.
+
+mod damping_identification;

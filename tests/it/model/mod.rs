@@ -1,0 +1,3 @@
+//! Model files: the shipped TOML files parse and validate.
+
+mod model_files;

@@ -1,0 +1,3 @@
+//! Parameter sweeps.
+
+mod product_and_fast_path;

@@ -3,13 +3,16 @@
 //! Dynamics of agricultural boom sprayers crossing an obstacle: how far the tip of the long,
 //! flexible spray boom moves when the front wheels hit a bump.
 //!
-//! Data flow (one folder per stage):
-//!
-//! [`model`] (TOML file, validated once, SI) -> [`excitation`] (pulse, sampled force or base
-//! acceleration) -> [`closed_form`] (the seed paper's exact cascade) -> [`metrics`] (peaks,
-//! period, settling) -> [`output`] (CSV time series, JSON summary). [`chassis`] drives a
-//! rigid-body (rapier) sprayer on compliant tyres over the obstacle; its front-axle tyre force
-//! can replace the paper's pulse.
+//! Data flow (each layer imports only the layers after it in this list): [`report`] (the
+//! validation studies and plots, feature `report`) -> [`run`] (one run: request -> closed form
+//! and FE -> summary) and [`sweep`] (many cases) -> [`output`] (tables, texts, CSV, JSON) ->
+//! [`metrics`] (peaks, period, settling, errors, damping identification) -> [`chassis`] (the
+//! rapier sprayer crossing the obstacle; returns a [`chassis::Crossing`]) -> [`fe`] (the FE
+//! boom, with `eigen` and `linalg`) -> [`closed_form`] (the seed paper's exact cascade) ->
+//! [`lti`] (matrix exponential, first-order hold) -> [`excitation`], [`model`] (TOML file,
+//! validated once, SI), [`grid`] (the output [`grid::TimeGrid`]), [`error`]. The binary's
+//! `cli.rs` and `commands/` sit on top; test fixtures (`reference`) are behind the `testing`
+//! feature.
 //!
 //! ```
 //! use boomdyn::{model, run};

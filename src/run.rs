@@ -1,8 +1,9 @@
 //! One simulation run: a validated request in, responses and their summary out.
 //!
 //! This is what `boomdyn run` does, as a library call: choose the excitation (the paper's
-//! pulse at a speed, a force record or a base-acceleration record), solve the closed-form
-//! cascade on the output grid, and summarise. The cascade is solved by its exact recursion
+//! pulse at a speed, a force record, the rapier crossing turned into a force record, or a
+//! base-acceleration record), solve the closed-form cascade (and the FE model) on the output
+//! grid, and summarise. The cascade is solved by its exact recursion
 //! (the matrix exponential of one step), which equals the per-sample closed form to rounding
 //! (`tests/it/closed_form/cascade_exact.rs`) at a fraction of its cost.
 

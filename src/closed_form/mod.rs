@@ -1,7 +1,8 @@
 //! The closed-form ("analytical") model: the seed paper's cascade, solved exactly.
 //!
 //! Data flow: [`cantilever`] (roots, shapes, participation) and [`sdof`] (stage responses)
-//! feed [`cascade`], which assembles the chain as a [`crate::lti::LinearSystem`].
+//! feed [`cascade`], which assembles the chain as a [`crate::lti::LinearSystem`] (the matrix
+//! exponential lives in [`crate::lti`], shared with the FE modal path).
 
 pub mod cantilever;
 pub mod cascade;

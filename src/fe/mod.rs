@@ -3,10 +3,11 @@
 //! paper's cascade with the beam stage discretised) or coupled (one linear system with the
 //! axle, the suspension and both booms).
 //!
-//! Data flow: [`element`] (k_e, m_e) -> [`mesh`] (banded K, M of the clamped beam) ->
-//! [`modal`] (frequencies, shapes, participation) and [`damping`] (Rayleigh / modal C) ->
-//! [`one_way`] or [`coupled`] (a [`system::LinearDynamics`]) -> [`newmark`] or [`adaptive`]
-//! -> [`simulate`] (the response a run reports), with [`guards`] checking the step.
+//! Data flow: [`element`] (k_e, m_e) -> [`mesh`] (banded K, M of the clamped beam, stored in
+//! [`linalg`]) -> [`modal`] (frequencies, shapes, participation, by [`eigen`]) and [`damping`]
+//! (Rayleigh / modal C) -> [`one_way`] or [`coupled`] (a [`system::LinearDynamics`]) ->
+//! [`newmark`], [`adaptive`] or [`modal_stepper`] -> [`simulate`] (the response a run reports
+//! for a [`request::FeRequest`]), with [`guards`] checking the step.
 
 pub mod adaptive;
 pub mod boom;

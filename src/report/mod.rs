@@ -1,7 +1,8 @@
 //! The validation report: the paper's studies and claims, regenerated from the code.
 //!
 //! [`generate`] returns the report's files (Markdown and SVG plots) as bytes, so the binary
-//! can write them and a test can compare them with the committed copies.
+//! can write them and a test can compare them with the committed copies. Behind the `report`
+//! feature (default on): it is the only user of plotters.
 
 pub mod cases;
 pub mod claims;

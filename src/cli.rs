@@ -501,3 +501,23 @@ impl ObstacleArgs {
         Ok(c)
     }
 }
+
+/// Names a library request's parameter by its flag: an [`InputError::Invalid`] from
+/// [`boomdyn::error::REQUEST`] with field `hht_alpha` becomes `command line`, `--hht-alpha`.
+/// Every other error passes unchanged.
+pub fn with_flag_names(e: Error) -> Error {
+    match e {
+        Error::Input(InputError::Invalid {
+            source_name,
+            field,
+            value,
+            rule,
+        }) if source_name == boomdyn::error::REQUEST => Error::Input(InputError::Invalid {
+            source_name: "command line".into(),
+            field: format!("--{}", field.replace('_', "-")),
+            value,
+            rule,
+        }),
+        other => other,
+    }
+}

@@ -29,9 +29,9 @@ pub enum InputError {
     /// A value breaks a rule.
     #[error("{source_name}: field `{field}` = {value}: {rule}")]
     Invalid {
-        /// The file, or `command line`.
+        /// The file, or [`REQUEST`] for a parameter of a library request.
         source_name: String,
-        /// The field (dotted path) or option.
+        /// The file's field (dotted path) or the request's parameter (`dt`, `hht_alpha`).
         field: String,
         /// The value as given.
         value: String,
@@ -49,6 +49,11 @@ pub enum InputError {
         message: String,
     },
 }
+
+/// The `source_name` of an [`InputError::Invalid`] whose `field` is a parameter of a library
+/// request (`speed`, `dt`, `hht_alpha`, ...) rather than a field of a file; the binary maps it
+/// to its command-line flag.
+pub const REQUEST: &str = "request";
 
 impl InputError {
     /// Shorthand for [`InputError::Invalid`].

@@ -26,6 +26,7 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
+            let e = cli::with_flag_names(e);
             eprintln!("error: {e}");
             ExitCode::from(match e {
                 Error::Input(_) => 2,

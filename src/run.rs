@@ -135,14 +135,14 @@ impl RunRequest {
 
 /// Checks the request's numbers against the rules (named by CLI option).
 pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
-    let src = "command line";
-    model::check_dt(src, "--dt", request.dt)?;
-    model::check_duration(src, "--duration", request.duration)?;
-    model::check_modes(src, "--modes", request.modes)?;
+    let src = crate::error::REQUEST;
+    model::check_dt(src, "dt", request.dt)?;
+    model::check_duration(src, "duration", request.duration)?;
+    model::check_modes(src, "modes", request.modes)?;
     if !(request.speed.is_finite() && request.speed > 0.0) {
         return Err(InputError::invalid(
             src,
-            "--speed",
+            "speed",
             request.speed / KMH_TO_M_PER_S,
             "speed must be a finite number > 0 km/h",
         ));
@@ -151,7 +151,7 @@ pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
         if !f.is_finite() {
             return Err(InputError::invalid(
                 src,
-                "--pulse-force",
+                "pulse_force",
                 f,
                 "must be a finite number of N",
             ));
@@ -161,7 +161,7 @@ pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
     if !(1..=max_elements).contains(&request.fe.elements) {
         return Err(InputError::invalid(
             src,
-            "--elements",
+            "elements",
             request.fe.elements,
             format!("the number of elements must be between 1 and {max_elements}"),
         ));
@@ -177,13 +177,13 @@ pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
         if first_mode == second_mode || first_mode == 0 || second_mode == 0 {
             return Err(InputError::invalid(
                 src,
-                "--rayleigh-modes",
+                "rayleigh_modes",
                 format!("{first_mode},{second_mode}"),
                 "two distinct mode indices >= 1",
             ));
         }
     }
-    TimeGrid::check_samples(src, "--dt", request.dt, request.duration)
+    TimeGrid::check_samples(src, "dt", request.dt, request.duration)
 }
 
 /// A run's responses and summary.

@@ -61,8 +61,8 @@ impl CrossingConfig {
     /// Checks the numbers (named by CLI option).
     pub fn validate(&self) -> Result<(), InputError> {
         super::world::validate_options(&self.world_options())?;
-        model::check_duration("command line", "--duration", self.duration)?;
-        TimeGrid::check_samples("command line", "--dt", self.dt, self.duration)
+        model::check_duration(crate::error::REQUEST, "duration", self.duration)?;
+        TimeGrid::check_samples(crate::error::REQUEST, "dt", self.dt, self.duration)
     }
 
     fn world_options(&self) -> WorldOptions {

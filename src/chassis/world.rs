@@ -90,12 +90,12 @@ impl std::fmt::Debug for ChassisWorld {
 
 /// Checks the options (named by CLI option).
 pub fn validate_options(options: &WorldOptions) -> Result<(), InputError> {
-    let src = "command line";
-    crate::model::check_dt(src, "--dt", options.dt)?;
+    let src = crate::error::REQUEST;
+    crate::model::check_dt(src, "dt", options.dt)?;
     if !(options.speed.is_finite() && options.speed > 0.0) {
         return Err(InputError::invalid(
             src,
-            "--speed",
+            "speed",
             options.speed / crate::model::KMH_TO_M_PER_S,
             "speed must be a finite number > 0 km/h",
         ));

@@ -57,8 +57,8 @@ impl DampedBoom {
     ) -> Result<Self, Error> {
         if mesh.elements < 1 || mesh.elements > MAX_ELEMENTS {
             return Err(crate::InputError::invalid(
-                "command line",
-                "--elements",
+                crate::error::REQUEST,
+                "elements",
                 mesh.elements,
                 format!("the number of elements must be between 1 and {MAX_ELEMENTS}"),
             )
@@ -69,8 +69,8 @@ impl DampedBoom {
         let w = &modes.basis.angular_frequency;
         if matches!(damping_model, DampingModel::Modal) && w.len() < beam.mass.order() {
             return Err(crate::InputError::invalid(
-                "command line",
-                "--damping",
+                crate::error::REQUEST,
+                "damping",
                 "modal",
                 format!(
                     "modal damping needs every mode: at most {} elements (use Rayleigh)",

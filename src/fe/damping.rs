@@ -120,8 +120,8 @@ impl DampingModel {
             for m in [first_mode, second_mode] {
                 if m < 1 || m > mode_count {
                     return Err(InputError::invalid(
-                        "command line",
-                        "--rayleigh-modes",
+                        crate::error::REQUEST,
+                        "rayleigh_modes",
                         m,
                         format!("a fitting mode must be between 1 and {mode_count} (the FE modes)"),
                     ));
@@ -129,8 +129,8 @@ impl DampingModel {
             }
             if first_mode == second_mode {
                 return Err(InputError::invalid(
-                    "command line",
-                    "--rayleigh-modes",
+                    crate::error::REQUEST,
+                    "rayleigh_modes",
                     first_mode,
                     "the two fitting modes must differ",
                 ));

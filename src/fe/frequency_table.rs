@@ -38,8 +38,8 @@ pub fn frequency_table(
 ) -> Result<FrequencyTable, Error> {
     if !(1..=super::boom::MAX_ELEMENTS).contains(&elements) {
         return Err(InputError::invalid(
-            "command line",
-            "--elements",
+            crate::error::REQUEST,
+            "elements",
             elements,
             format!(
                 "the number of elements must be between 1 and {}",
@@ -51,8 +51,8 @@ pub fn frequency_table(
     let max = (2 * elements).min(crate::model::MAX_MODES);
     if count < 1 || count > max {
         return Err(InputError::invalid(
-            "command line",
-            "--count",
+            crate::error::REQUEST,
+            "count",
             count,
             format!(
                 "must be between 1 and {max} ({elements} elements have {} modes)",

@@ -48,8 +48,8 @@ impl NewmarkParameters {
     pub fn hht(alpha: f64) -> Result<Self, InputError> {
         if !(-1.0 / 3.0..=0.0).contains(&alpha) {
             return Err(InputError::invalid(
-                "command line",
-                "--hht-alpha",
+                crate::error::REQUEST,
+                "hht_alpha",
                 alpha,
                 "HHT alpha must lie in [-1/3, 0]",
             ));

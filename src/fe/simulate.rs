@@ -97,8 +97,8 @@ pub fn simulate(
     };
     if request.solver == Solver::Modal && request.coupling == Coupling::Coupled {
         return Err(InputError::invalid(
-            "command line",
-            "--solver",
+            crate::error::REQUEST,
+            "solver",
             "modal",
             "modal superposition runs the one-way boom only (use --coupling one-way)",
         )
@@ -160,8 +160,8 @@ pub fn simulate(
         Coupling::Coupled => {
             let Some(force) = force_record(excitation) else {
                 return Err(InputError::invalid(
-                    "command line",
-                    "--coupling",
+                    crate::error::REQUEST,
+                    "coupling",
                     "coupled",
                     "a base-motion record prescribes the root's motion: it drives the one-way \
                      model only (use --coupling one-way)",

@@ -32,11 +32,11 @@ fn obstacle_taller_than_the_wheel_radius() {
 fn speed_and_step_must_be_positive() {
     let model = load_model(None).unwrap();
     for (speed, dt, option) in [
-        (0.0, 1e-3, "--speed"),
-        (-1.0, 1e-3, "--speed"),
-        (1.0, 0.0, "--dt"),
-        (1.0, -1e-3, "--dt"),
-        (1.0, f64::NAN, "--dt"),
+        (0.0, 1e-3, "speed"),
+        (-1.0, 1e-3, "speed"),
+        (1.0, 0.0, "dt"),
+        (1.0, -1e-3, "dt"),
+        (1.0, f64::NAN, "dt"),
     ] {
         let mut config = CrossingConfig::defaults(&model, 1.0);
         config.speed = speed;
@@ -44,7 +44,7 @@ fn speed_and_step_must_be_positive() {
         let e = run_crossing(&model, &config).unwrap_err();
         let msg = e.to_string();
         assert!(matches!(e, Error::Input(_)), "{msg}");
-        assert!(msg.contains(option), "{msg}");
+        assert!(msg.contains(&format!("field `{option}`")), "{msg}");
     }
 }
 

@@ -22,6 +22,8 @@ awk 'BEGIN { print "t,x"; for (i = 0; i < 5000; i++) { t = i * 0.002;
   printf "%.6f,%.9e\n", t, 2 * exp(-0.12 * 5.2779 * t) * cos(5.2395 * t) } }' >"$WORK/decay.csv"
 awk 'BEGIN { print "t,tip"; for (i = 0; i <= 3000; i++) { t = i * 0.001;
   printf "%.6f,%.9e\n", t, 0.05 * exp(-0.4 * t) * sin(6.0 * t) } }' >"$WORK/measured.csv"
+awk 'BEGIN { print "t,accel"; for (i = 0; i <= 2000; i++) { t = i * 0.001;
+  printf "%.6f,%.9e\n", t, (t < 0.2) ? 1.0 : 0.0 } }' >"$WORK/accel.csv"
 
 # name|arguments (the token OUT is replaced by the case's output folder)
 CASES=(
@@ -47,7 +49,16 @@ CASES=(
   "compare_json|compare --measured $WORK/measured.csv --speed 6 --format json"
   "identify_log|identify-damping $WORK/decay.csv"
   "identify_fit|identify-damping $WORK/decay.csv --method fit --format json"
+  "run_fe_diffsol|run --method fe --solver diffsol --duration 2 --format json"
+  "run_fe_modal|run --method both --solver modal --format json"
+  "run_fe_hht|run --method fe --solver hht --format json"
+  "run_base_motion_fe|run --method both --base-motion $WORK/accel.csv --format json"
   "bad_speed|run --speed -1"
+  "bad_hht_alpha|run --method fe --solver hht --hht-alpha -0.5"
+  "bad_modal_coupled|run --method fe --solver modal --coupling coupled"
+  "bad_base_motion_coupled|run --method fe --coupling coupled --base-motion $WORK/accel.csv"
+  "bad_elements|run --method fe --elements 0"
+  "bad_obstacle_dt|obstacle --dt 0"
 )
 
 fail=0

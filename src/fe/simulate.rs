@@ -5,8 +5,12 @@
 //!   base-acceleration record), [`super::one_way`].
 //! - one-way, diffsol: the axle and suspension stages are integrated with the boom (or the
 //!   record drives it), [`super::adaptive`]: a reference independent of the closed form.
+//! - one-way, modal: the exact per-mode recursion of [`super::modal_stepper`].
 //! - coupled: the axle force drives [`super::coupled`]; a base-acceleration record prescribes
 //!   the root and cannot drive it (an input error).
+//!
+//! [`simulate`] builds the damped boom and picks the integrator; the two couplings are two
+//! functions (`one_way`, `coupled`); the request and its defaults are [`super::request`].
 
 use serde::Serialize;
 
@@ -24,6 +28,7 @@ use super::system::SampledInput;
 use crate::closed_form::{CascadeParameters, CascadeResponse};
 use crate::error::{Error, InputError};
 use crate::excitation::{Excitation, PiecewiseLinear};
+use crate::grid::TimeGrid;
 use crate::model::Model;
 
 /// What the FE run reports besides its histories.
@@ -80,22 +85,144 @@ pub fn simulate(
         mass_kind: request.mass_kind,
     };
     let boom = DampedBoom::new(mesh, request.damping, model.boom.damping_ratio)?;
-    let t_end = steps as f64 * dt;
-    let force_record = |e: &Excitation| -> Option<PiecewiseLinear> {
-        match e {
-            Excitation::Pulse(p) => Some(p.to_record(t_end)),
-            Excitation::Force(r) => Some(r.clone()),
-            Excitation::BaseAcceleration(_) => None,
-        }
-    };
     let parameters = CascadeParameters::from_model(model, 1)?;
-    let tip = mesh.tip_dof();
-    let newmark_parameters = match request.solver {
-        Solver::Newmark => Some(NewmarkParameters::average_acceleration()),
-        Solver::Hht { alpha } => Some(NewmarkParameters::hht(alpha)?),
-        Solver::Diffsol { .. } | Solver::Modal => None,
+    let integrator = match request.solver {
+        Solver::Newmark => Integrator::Newmark(NewmarkParameters::average_acceleration()),
+        Solver::Hht { alpha } => Integrator::Newmark(NewmarkParameters::hht(alpha)?),
+        Solver::Diffsol { rtol } => Integrator::Diffsol { rtol },
+        Solver::Modal => Integrator::Modal,
     };
-    if request.solver == Solver::Modal && request.coupling == Coupling::Coupled {
+    let grid = TimeGrid { dt, steps };
+    let run = match request.coupling {
+        Coupling::OneWay => one_way(
+            &boom,
+            &parameters,
+            integrator,
+            excitation,
+            closed_form,
+            grid,
+        )?,
+        Coupling::Coupled => coupled(&boom, &parameters, integrator, excitation, grid)?,
+    };
+    let tip_abs = run
+        .y2
+        .iter()
+        .zip(&run.tip_rel)
+        .map(|(a, b)| a + b)
+        .collect();
+    let frequencies: Vec<f64> = boom.modes.modes.iter().map(|m| m.frequency_hz()).collect();
+    let report = FeReport {
+        request: *request,
+        dofs: run.dofs,
+        rayleigh: boom.rayleigh,
+        modes: boom.mode_damping(modes_that_matter.max(REPORTED_MODES)),
+        warnings: step_warnings(&frequencies, dt, modes_that_matter, request.solver),
+    };
+    Ok(FeResponse {
+        time: closed_form.time.clone(),
+        y1: run.y1,
+        y2: run.y2,
+        tip_rel: run.tip_rel,
+        tip_abs,
+        report,
+    })
+}
+
+/// The integrator of a [`Solver`], with its parameters checked.
+#[derive(Debug, Clone, Copy)]
+enum Integrator {
+    /// Newmark or HHT, fixed step = output step.
+    Newmark(NewmarkParameters),
+    /// diffsol, adaptive, at relative tolerance `rtol`.
+    Diffsol { rtol: f64 },
+    /// Modal superposition (one-way only).
+    Modal,
+}
+
+/// The histories one coupling produces.
+struct Histories {
+    dofs: usize,
+    y1: Option<Vec<f64>>,
+    y2: Vec<f64>,
+    tip_rel: Vec<f64>,
+}
+
+/// The force record of a force-type excitation (`None` for a base-acceleration record).
+fn force_record(excitation: &Excitation, t_end: f64) -> Option<PiecewiseLinear> {
+    match excitation {
+        Excitation::Pulse(p) => Some(p.to_record(t_end)),
+        Excitation::Force(r) => Some(r.clone()),
+        Excitation::BaseAcceleration(_) => None,
+    }
+}
+
+/// One-way: the boom driven at its root by the cascade's `y2''` (or the base-acceleration
+/// record); diffsol integrates the axle and suspension stages with the boom instead.
+fn one_way(
+    boom: &DampedBoom,
+    parameters: &CascadeParameters,
+    integrator: Integrator,
+    excitation: &Excitation,
+    closed_form: &CascadeResponse,
+    TimeGrid { dt, steps }: TimeGrid,
+) -> Result<Histories, Error> {
+    let system = one_way_system(boom);
+    let dofs = system.dofs();
+    let tip = boom.beam.mesh.tip_dof();
+    let root_input = || match excitation {
+        Excitation::BaseAcceleration(r) => SampledInput::from_record(r, dt, steps),
+        _ => SampledInput::continuous(dt, closed_form.root_acceleration.clone()),
+    };
+    let prescribed = |tip_rel| Histories {
+        dofs,
+        y1: closed_form.y1.clone(),
+        y2: closed_form.y2.clone(),
+        tip_rel,
+    };
+    Ok(match integrator {
+        Integrator::Newmark(p) => {
+            let mut tip_rel = Vec::with_capacity(steps + 1);
+            integrate(system, p, &root_input(), tip, |_, s| {
+                tip_rel.push(s.displacement()[tip])
+            })?;
+            prescribed(tip_rel)
+        }
+        Integrator::Modal => {
+            let modes = retained_modes(boom, dt);
+            prescribed(integrate_modal(boom, modes, &root_input())?)
+        }
+        Integrator::Diffsol { rtol } => {
+            let force = force_record(excitation, steps as f64 * dt);
+            let drive = match (excitation, &force) {
+                (Excitation::BaseAcceleration(r), _) => AdaptiveDrive::Input(r),
+                (_, Some(f)) => AdaptiveDrive::CascadeStages {
+                    parameters,
+                    force: f,
+                },
+                (_, None) => unreachable!("a force-type excitation has a force record"),
+            };
+            let r = integrate_adaptive(&system, drive, dt, steps, rtol, &[tip])?;
+            let tip_rel = r.dofs.into_iter().next().expect("one watched DOF");
+            Histories {
+                dofs,
+                y1: r.y1.or_else(|| closed_form.y1.clone()),
+                y2: r.y2.unwrap_or_else(|| closed_form.y2.clone()),
+                tip_rel,
+            }
+        }
+    })
+}
+
+/// Coupled: the axle force drives one system of axle, suspension and both booms; a
+/// base-acceleration record prescribes the root and cannot drive it.
+fn coupled(
+    boom: &DampedBoom,
+    parameters: &CascadeParameters,
+    integrator: Integrator,
+    excitation: &Excitation,
+    TimeGrid { dt, steps }: TimeGrid,
+) -> Result<Histories, Error> {
+    if let Integrator::Modal = integrator {
         return Err(InputError::invalid(
             crate::error::REQUEST,
             "solver",
@@ -104,121 +231,53 @@ pub fn simulate(
         )
         .into());
     }
-    let (dofs, y1, y2, tip_rel) = match request.coupling {
-        Coupling::OneWay => {
-            let system = one_way_system(&boom);
-            let dofs = system.dofs();
-            match (newmark_parameters, request.solver) {
-                (Some(p), _) => {
-                    let input = match excitation {
-                        Excitation::BaseAcceleration(r) => SampledInput::from_record(r, dt, steps),
-                        _ => SampledInput::continuous(dt, closed_form.root_acceleration.clone()),
-                    };
-                    let mut tip_rel = Vec::with_capacity(steps + 1);
-                    integrate(system, p, &input, tip, |_, s| {
-                        tip_rel.push(s.displacement()[tip])
-                    })?;
-                    (
-                        dofs,
-                        closed_form.y1.clone(),
-                        closed_form.y2.clone(),
-                        tip_rel,
-                    )
-                }
-                (None, Solver::Diffsol { rtol }) => {
-                    let force = force_record(excitation);
-                    let drive = match (excitation, &force) {
-                        (Excitation::BaseAcceleration(r), _) => AdaptiveDrive::Input(r),
-                        (_, Some(f)) => AdaptiveDrive::CascadeStages {
-                            parameters: &parameters,
-                            force: f,
-                        },
-                        _ => unreachable!("a force input has a record"),
-                    };
-                    let r = integrate_adaptive(&system, drive, dt, steps, rtol, &[tip])?;
-                    let tip_rel = r.dofs.into_iter().next().expect("one watched DOF");
-                    let y2 = r.y2.unwrap_or_else(|| closed_form.y2.clone());
-                    (dofs, r.y1.or_else(|| closed_form.y1.clone()), y2, tip_rel)
-                }
-                (None, Solver::Modal) => {
-                    let input = match excitation {
-                        Excitation::BaseAcceleration(r) => SampledInput::from_record(r, dt, steps),
-                        _ => SampledInput::continuous(dt, closed_form.root_acceleration.clone()),
-                    };
-                    let modes = retained_modes(&boom, dt);
-                    let tip_rel = integrate_modal(&boom, modes, &input)?;
-                    (
-                        dofs,
-                        closed_form.y1.clone(),
-                        closed_form.y2.clone(),
-                        tip_rel,
-                    )
-                }
-                (None, _) => unreachable!("fixed-step solvers have parameters"),
-            }
-        }
-        Coupling::Coupled => {
-            let Some(force) = force_record(excitation) else {
-                return Err(InputError::invalid(
-                    crate::error::REQUEST,
-                    "coupling",
-                    "coupled",
-                    "a base-motion record prescribes the root's motion: it drives the one-way \
-                     model only (use --coupling one-way)",
-                )
-                .into());
-            };
-            let (system, layout) = coupled_system(&boom, &parameters);
-            let dofs = system.dofs();
-            let watch = [layout.tip, layout.root, layout.axle];
-            let mut out = [
-                Vec::with_capacity(steps + 1),
-                Vec::with_capacity(steps + 1),
-                Vec::with_capacity(steps + 1),
-            ];
-            match (newmark_parameters, request.solver) {
-                (Some(p), _) => {
-                    let input = SampledInput::from_record(&force, dt, steps);
-                    integrate(system, p, &input, layout.tip, |_, s| {
-                        for (o, &i) in out.iter_mut().zip(&watch) {
-                            o.push(s.displacement()[i]);
-                        }
-                    })?;
-                }
-                (None, Solver::Diffsol { rtol }) => {
-                    let r = integrate_adaptive(
-                        &system,
-                        AdaptiveDrive::Input(&force),
-                        dt,
-                        steps,
-                        rtol,
-                        &watch,
-                    )?;
-                    for (o, d) in out.iter_mut().zip(r.dofs) {
-                        *o = d;
-                    }
-                }
-                (None, _) => unreachable!("fixed-step solvers have parameters"),
-            }
-            let [tip_rel, y2, y1] = out;
-            (dofs, Some(y1), y2, tip_rel)
-        }
+    let Some(force) = force_record(excitation, steps as f64 * dt) else {
+        return Err(InputError::invalid(
+            crate::error::REQUEST,
+            "coupling",
+            "coupled",
+            "a base-motion record prescribes the root's motion: it drives the one-way \
+             model only (use --coupling one-way)",
+        )
+        .into());
     };
-    let tip_abs = y2.iter().zip(&tip_rel).map(|(a, b)| a + b).collect();
-    let frequencies: Vec<f64> = boom.modes.modes.iter().map(|m| m.frequency_hz()).collect();
-    let report = FeReport {
-        request: *request,
+    let (system, layout) = coupled_system(boom, parameters);
+    let dofs = system.dofs();
+    let watch = [layout.tip, layout.root, layout.axle];
+    let mut out = [
+        Vec::with_capacity(steps + 1),
+        Vec::with_capacity(steps + 1),
+        Vec::with_capacity(steps + 1),
+    ];
+    match integrator {
+        Integrator::Newmark(p) => {
+            let input = SampledInput::from_record(&force, dt, steps);
+            integrate(system, p, &input, layout.tip, |_, s| {
+                for (o, &i) in out.iter_mut().zip(&watch) {
+                    o.push(s.displacement()[i]);
+                }
+            })?;
+        }
+        Integrator::Diffsol { rtol } => {
+            let r = integrate_adaptive(
+                &system,
+                AdaptiveDrive::Input(&force),
+                dt,
+                steps,
+                rtol,
+                &watch,
+            )?;
+            for (o, d) in out.iter_mut().zip(r.dofs) {
+                *o = d;
+            }
+        }
+        Integrator::Modal => unreachable!("rejected above"),
+    }
+    let [tip_rel, y2, y1] = out;
+    Ok(Histories {
         dofs,
-        rayleigh: boom.rayleigh,
-        modes: boom.mode_damping(modes_that_matter.max(REPORTED_MODES)),
-        warnings: step_warnings(&frequencies, dt, modes_that_matter, request.solver),
-    };
-    Ok(FeResponse {
-        time: closed_form.time.clone(),
-        y1,
+        y1: Some(y1),
         y2,
         tip_rel,
-        tip_abs,
-        report,
     })
 }

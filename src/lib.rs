@@ -4,8 +4,8 @@
 //! flexible spray boom moves when the front wheels hit a bump.
 //!
 //! Data flow (each layer imports only the layers after it in this list): [`report`] (the
-//! validation studies and plots, feature `report`) -> [`run`] (one run: request -> closed form
-//! and FE -> summary) and [`sweep`] (many cases) -> [`output`] (tables, texts, CSV, JSON) ->
+//! validation studies and plots, feature `report`) -> [`sweep`] (many cases) -> [`run`] (one
+//! run: request -> closed form and FE -> summary) -> [`output`] (tables, texts, CSV, JSON) ->
 //! [`metrics`] (peaks, period, settling, errors, damping identification) -> [`chassis`] (the
 //! rapier sprayer crossing the obstacle; returns a [`chassis::Crossing`]) -> [`fe`] (the FE
 //! boom, with `eigen` and `linalg`) -> [`closed_form`] (the seed paper's exact cascade) ->

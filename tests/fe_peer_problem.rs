@@ -3,13 +3,12 @@
 //!
 //! Reference values (tip at steps 100, 500, 1000, 5000 and the peak tip, m):
 //! - `python3 benches/peers/numpy_banded_newmark.py tips-acceleration-form 40 400`: the
-//!   same scheme solved for the acceleration, as we do;
+//!   same scheme solved for the acceleration, as we do (banded products);
 //! - `python3 benches/peers/numpy_banded_newmark.py tips 40 400`: the timed peer, solved for
 //!   the displacement, which recovers the acceleration as `4 (x_(n+1) - x_n) / dt^2 - ...`.
 //!
-//! The OpenSees peer (`opensees_newmark.py tips`) reports exactly twice these tips at every
-//! step (consistent and lumped mass alike): its UniformExcitation load comes out doubled in
-//! that script; it is not used as a reference here.
+//! The OpenSees peer (`opensees_newmark.py tips`) is checked against both and against us by
+//! benches/peers/check_agreement.py (and tests/peers.rs when openseespy is installed).
 
 use boomdyn::reference::PeerProblem;
 
@@ -35,21 +34,21 @@ const NUMPY_ACCELERATION_FORM: Tips = [
     (
         40,
         [
-            -0.059343705148006416,
-            -0.13414052003079244,
-            0.13799046452468097,
-            -0.008397122741588695,
-            -0.21960051518870324,
+            -0.059343705148029405,
+            -0.13414052003026497,
+            0.13799046452367328,
+            -0.008397122741617115,
+            -0.21960051518847415,
         ],
     ),
     (
         400,
         [
-            -0.05934345582786774,
-            -0.134141031800703,
-            0.13799106711443307,
-            -0.008397148981955992,
-            -0.21960159217562,
+            -0.05934345586455936,
+            -0.13414103080682283,
+            0.13799106700666366,
+            -0.008397148828706761,
+            -0.219601592217689,
         ],
     ),
 ];

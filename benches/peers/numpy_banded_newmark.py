@@ -1,6 +1,8 @@
 """NumPy/SciPy peer: hand-written banded Newmark (average acceleration) on Hermite
 elements, effective matrix Cholesky-factored once (scipy.linalg.cholesky_banded), each step
-two banded triangular solves (cho_solve_banded) and banded products. Prints the solve time."""
+two banded triangular solves (cho_solve_banded) and banded products, in two forms: for the
+displacement (`run`, the classic effective-stiffness form) and for the acceleration
+(`run_acceleration_form`, as boomdyn). Prints the solve times, or the tip history."""
 import sys, time
 import numpy as np
 from scipy.linalg import cholesky_banded, cho_solve_banded
@@ -33,7 +35,9 @@ def banded_matvec(ab, u, x):
     return y
 
 
-def run(n_el, record=None):
+def run(n_el, record=None, start='first-step'):
+    """Timed displacement form; `record` gets the tip at steps 1..5000; the initial
+    acceleration is from equilibrium, a_0 = -r s_0 (common.py)."""
     h = LENGTH / n_el
     n = 2 * n_el
     k_e, m_e = element(h)
@@ -50,10 +54,10 @@ def run(n_el, record=None):
     a0, a1 = 4 / DT**2, 2 / DT
     keff = cholesky_banded(to_upper_banded(K + a0 * M + a1 * C, u))
     mb, cb, kb = (to_upper_banded(x, u) for x in (M, C, K))
-    x = np.zeros(n); v = np.zeros(n); a = np.zeros(n)
+    x = np.zeros(n); v = np.zeros(n); a = -r * input_at(0, start)
     t0 = time.perf_counter()
     for step in range(STEPS):
-        f = -mr * accel((step + 1) * DT)
+        f = -mr * input_at(step + 1, start)
         rhs = f + banded_matvec(mb, u, a0 * x + 4 / DT * v + a) + banded_matvec(cb, u, a1 * x + v)
         x_new = cho_solve_banded((keff, False), rhs)
         a_new = a0 * (x_new - x) - 4 / DT * v - a
@@ -65,10 +69,11 @@ def run(n_el, record=None):
     return t1 - t0, x[-2]
 
 
-def run_acceleration_form(n_el):
+def run_acceleration_form(n_el, start='first-step', record=None):
     """The same scheme solved for the acceleration (as boomdyn does): S a_new = f - C v_p -
-    K u_p, S = M + dt/2 C + dt^2/4 K. Free of the displacement form's cancellation
-    a_new = 4 (x_new - x) / dt^2 - ... (an accuracy check, not timed). Returns the tips."""
+    K u_p, S = M + dt/2 C + dt^2/4 K, Cholesky-factored once, banded products. Free of the
+    displacement form's cancellation a_new = 4 (x_new - x) / dt^2 - ... Returns (solve time
+    in s, final tip); `record` gets the tip at steps 1..5000."""
     h = LENGTH / n_el
     n = 2 * n_el
     k_e, m_e = element(h)
@@ -79,26 +84,31 @@ def run_acceleration_form(n_el):
     K, M = K[2:, 2:], M[2:, 2:]
     alpha, beta = rayleigh()
     C = alpha * M + beta * K
+    u = 3
     r = np.zeros(n); r[0::2] = 1.0
     mr = M @ r
-    S = cholesky_banded(to_upper_banded(M + DT / 2 * C + DT * DT / 4 * K, 3))
-    x = np.zeros(n); v = np.zeros(n); a = np.zeros(n)
-    tips = []
+    S = cholesky_banded(to_upper_banded(M + DT / 2 * C + DT * DT / 4 * K, u))
+    cb, kb = (to_upper_banded(x, u) for x in (C, K))
+    x = np.zeros(n); v = np.zeros(n); a = -r * input_at(0, start)
+    t0 = time.perf_counter()
     for step in range(STEPS):
-        f = -mr * accel((step + 1) * DT)
+        f = -mr * input_at(step + 1, start)
         up = x + DT * v + DT * DT / 4 * a
         vp = v + DT / 2 * a
-        a = cho_solve_banded((S, False), f - C @ vp - K @ up)
+        a = cho_solve_banded((S, False), f - banded_matvec(cb, u, vp) - banded_matvec(kb, u, up))
         x = up + DT * DT / 4 * a
         v = vp + DT / 2 * a
-        tips.append(x[-2])
-    return tips
+        if record is not None:
+            record.append(x[-2])
+    t1 = time.perf_counter()
+    return t1 - t0, x[-2]
 
 
 if __name__ == '__main__':
     if sys.argv[1:2] == ['tips-acceleration-form']:
         for n in [int(a) for a in sys.argv[2:]] or [40, 400]:
-            tips = run_acceleration_form(n)
+            tips = []
+            run_acceleration_form(n, record=tips)
             print(f'numpy_acceleration_form elements={n} tip_100={tips[99]!r} '
                   f'tip_500={tips[499]!r} tip_1000={tips[999]!r} tip_5000={tips[4999]!r} '
                   f'peak={max(tips, key=abs)!r}')
@@ -113,4 +123,5 @@ if __name__ == '__main__':
         sys.exit(0)
     for n in [int(a) for a in sys.argv[1:]] or [40, 400]:
         best = min(run(n)[0] for _ in range(3))
-        print(f'numpy_banded elements={n} solve_s={best:.4f}')
+        best_a = min(run_acceleration_form(n)[0] for _ in range(3))
+        print(f'numpy_banded elements={n} solve_s={best:.4f} acceleration_form_solve_s={best_a:.4f}')

@@ -9,4 +9,4 @@ pub mod peer_problem;
 pub mod rk4;
 
 pub use cantilever::UniformCantilever;
-pub use peer_problem::PeerProblem;
+pub use peer_problem::{PeerProblem, PeerStart};

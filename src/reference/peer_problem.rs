@@ -14,6 +14,10 @@
 //!   node's inertia coupling, see [`crate::fe::mesh`]): the two differ by O(1/N);
 //! - the input is sampled at the step ends, `s_k = s(k dt)` for k >= 1 and `s_0 = 0` (both
 //!   peers start with `a = 0`), so the pulse acts over steps 1..=89.
+//!
+//! A second start, [`PeerStart::TimeZero`] (`s_0 = ... = s_89 = 10 m/s^2`), checks that each
+//! code starts from equilibrium: at rest `M a_0 = -(M_ff r) s_0`, so `a_0 = -r s_0`
+//! (benches/peers/check_agreement.py runs both).
 
 use super::cantilever::UniformCantilever;
 use crate::error::NumericalError;
@@ -40,6 +44,36 @@ pub const PEER_PULSE_ACCELERATION: f64 = 10.0;
 pub const PEER_BETA_L: [f64; 2] = [1.87510407, 4.69409113];
 /// Pulse duration, s.
 pub const PEER_PULSE_DURATION: f64 = 0.09;
+
+/// Where the sampled pulse starts (benches/peers/common.py `STARTS`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PeerStart {
+    /// `s_0 = 0`, the pulse on steps 1..=89: the peer problem (zero initial acceleration).
+    FirstStep,
+    /// `s_0 = ... = s_89 = 10 m/s^2`: the initial acceleration from equilibrium is `-r s_0`.
+    TimeZero,
+}
+
+impl PeerStart {
+    /// The name the peer scripts use.
+    pub fn name(self) -> &'static str {
+        match self {
+            PeerStart::FirstStep => "first-step",
+            PeerStart::TimeZero => "time-zero",
+        }
+    }
+
+    /// The input at step `k` from this start, m/s^2.
+    pub fn input(self, k: usize) -> f64 {
+        let t = k as f64 * PEER_DT;
+        let started = k >= 1 || self == PeerStart::TimeZero;
+        if started && t < PEER_PULSE_DURATION - 1e-12 {
+            PEER_PULSE_ACCELERATION
+        } else {
+            0.0
+        }
+    }
+}
 
 impl PeerProblem {
     /// The cantilever.
@@ -78,12 +112,7 @@ impl PeerProblem {
 
     /// The input at step `k` (see the module doc), m/s^2.
     pub fn input(k: usize) -> f64 {
-        let t = k as f64 * PEER_DT;
-        if k >= 1 && t < PEER_PULSE_DURATION - 1e-12 {
-            PEER_PULSE_ACCELERATION
-        } else {
-            0.0
-        }
+        PeerStart::FirstStep.input(k)
     }
 
     /// The sampled input joined linearly (what a step sees), as a record for the adaptive
@@ -111,22 +140,33 @@ impl PeerProblem {
 
     /// The Newmark stepper at rest (effective matrix factorised).
     pub fn stepper(&self) -> Result<NewmarkStepper, NumericalError> {
+        self.stepper_from(PeerStart::FirstStep)
+    }
+
+    /// The Newmark stepper at rest with the initial acceleration from equilibrium under
+    /// `start`'s `s_0`.
+    pub fn stepper_from(&self, start: PeerStart) -> Result<NewmarkStepper, NumericalError> {
         NewmarkStepper::new(
             self.system(),
             NewmarkParameters::average_acceleration(),
             PEER_DT,
-            0.0,
+            start.input(0),
         )
     }
 
     /// Runs the 5000 steps on `stepper` (from its current state) and returns the tip at
     /// every step, k = 0..=5000.
     pub fn run(&self, stepper: &mut NewmarkStepper) -> Vec<f64> {
+        self.run_from(stepper, PeerStart::FirstStep)
+    }
+
+    /// As [`PeerProblem::run`] with `start`'s input.
+    pub fn run_from(&self, stepper: &mut NewmarkStepper, start: PeerStart) -> Vec<f64> {
         let tip = self.tip_dof();
         let mut out = Vec::with_capacity(PEER_STEPS + 1);
         out.push(stepper.displacement()[tip]);
         for k in 1..=PEER_STEPS {
-            stepper.step(Self::input(k));
+            stepper.step(start.input(k));
             out.push(stepper.displacement()[tip]);
         }
         out

@@ -15,7 +15,7 @@
 # env:   WORK=/tmp/boomdyn-slurm  work folder (config, state, logs, outputs)
 #        CPUS=2                   CPUs of the node
 #        BOOMDYN=target/release/boomdyn   the boomdyn binary for step 2
-#        SWEEP_ARGS="--speeds 2,4,6,8 --lengths 4,5,6 --m2 50,100"   the sweep of step 2
+#        SWEEP_ARGS="--speeds 2,4,6,8 --lengths 4,5,6 --m2 50,100 --pulse-force 4800"   the sweep of step 2
 #        KEEP=1                   leave the daemons running at the end
 set -euo pipefail
 
@@ -24,7 +24,7 @@ work=${WORK:-/tmp/boomdyn-slurm}
 cpus=${CPUS:-2}
 tasks=4
 boomdyn=${BOOMDYN:-$repo/target/release/boomdyn}
-sweep_args=${SWEEP_ARGS:---speeds 2,4,6,8 --lengths 4,5,6 --m2 50,100}
+sweep_args=${SWEEP_ARGS:---speeds 2,4,6,8 --lengths 4,5,6 --m2 50,100 --pulse-force 4800}
 ctld_port=16817
 slurmd_port=16818
 t_start=$(date +%s.%N)

@@ -14,10 +14,12 @@ use boomdyn::reference::PeerProblem;
 
 /// Rounding in these runs is set by the products `K u` (entries up to `E I 12 / h^3`
 /// against a result of order `rho A h s`): it grows with the condition of `K`, as `N^4`.
-/// Measured: same form 4.7e-13 m at 40 elements and 3.4e-9 m at 400; displacement form
-/// 2.6e-10 m and 4.9e-6 m (its cancellation `4 (x_(n+1) - x_n) / dt^2` adds a factor).
-/// The bounds below are those scalings with a factor 2-4 of margin; all stay far below any
-/// modelling difference (the load definition alone moves the tip by O(1/N), percent level).
+/// Measured: same form 6.9e-13 m at 40 elements and 1.4e-9 m at 400 (4.7e-13 and 3.4e-9
+/// against NumPy's earlier dense products); displacement form 2.6e-10 m and 4.9e-6 m (its
+/// cancellation `4 (x_(n+1) - x_n) / dt^2` adds a factor). The bounds below are those
+/// scalings with a factor 1.4-7 (same form) and 2-4 (displacement form) of margin; all stay
+/// far below any modelling difference (the load definition alone moves the tip by O(1/N),
+/// percent level).
 fn conditioning(elements: usize) -> f64 {
     (elements as f64 / 40.0).powi(4)
 }

@@ -58,7 +58,7 @@ def deviation(a, b, peak):
 
 
 def fmt_time(t):
-    return '' if t is None else f'{t:.4f}'
+    return '' if t is None else f'{t:.4g}'
 
 
 def main():
@@ -128,7 +128,7 @@ def main():
             t_nd = best(lambda: nb.run(n, None, start)[0])
             solve = ours[key].get('solve_s') if args.repeat else None
             setup = ours[key].get('setup_s') if args.repeat else None
-            label = 'boomdyn' + (f' (set-up {setup:.4f} s)' if setup is not None else '')
+            label = 'boomdyn' + (f' (set-up {setup:.3g} s)' if setup is not None else '')
             print(f'| {start} | {n} | {label} | {fmt_time(solve)} | 0 (peak {peak:.6g} m) | yes |')
             for (name, tips), t in zip(gated.items(), [t_os, t_na]):
                 print(f'| {start} | {n} | {name} | {fmt_time(t)} | '

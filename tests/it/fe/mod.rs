@@ -12,4 +12,5 @@ mod modal_superposition;
 mod newmark_energy;
 mod one_way;
 mod peer_problem;
+mod peers;
 mod static_deflection;

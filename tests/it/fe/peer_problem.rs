@@ -3,22 +3,23 @@
 //!
 //! Reference values (tip at steps 100, 500, 1000, 5000 and the peak tip, m):
 //! - `python3 benches/peers/numpy_banded_newmark.py tips-acceleration-form 40 400`: the
-//!   same scheme solved for the acceleration, as we do;
+//!   same scheme solved for the acceleration, as we do (banded products);
 //! - `python3 benches/peers/numpy_banded_newmark.py tips 40 400`: the timed peer, solved for
 //!   the displacement, which recovers the acceleration as `4 (x_(n+1) - x_n) / dt^2 - ...`.
 //!
-//! The OpenSees peer (`opensees_newmark.py tips`) reports exactly twice these tips at every
-//! step (consistent and lumped mass alike): its UniformExcitation load comes out doubled in
-//! that script; it is not used as a reference here.
+//! The OpenSees peer (`opensees_newmark.py tips`) is checked against both and against us by
+//! benches/peers/check_agreement.py (and tests/it/fe/peers.rs when openseespy is installed).
 
 use boomdyn::reference::PeerProblem;
 
 /// Rounding in these runs is set by the products `K u` (entries up to `E I 12 / h^3`
 /// against a result of order `rho A h s`): it grows with the condition of `K`, as `N^4`.
-/// Measured: same form 4.7e-13 m at 40 elements and 3.4e-9 m at 400; displacement form
-/// 2.6e-10 m and 4.9e-6 m (its cancellation `4 (x_(n+1) - x_n) / dt^2` adds a factor).
-/// The bounds below are those scalings with a factor 2-4 of margin; all stay far below any
-/// modelling difference (the load definition alone moves the tip by O(1/N), percent level).
+/// Measured: same form 6.9e-13 m at 40 elements and 1.4e-9 m at 400 (4.7e-13 and 3.4e-9
+/// against NumPy's earlier dense products); displacement form 2.6e-10 m and 4.9e-6 m (its
+/// cancellation `4 (x_(n+1) - x_n) / dt^2` adds a factor). The bounds below are those
+/// scalings with a factor 1.4-7 (same form) and 2-4 (displacement form) of margin; all stay
+/// far below any modelling difference (the load definition alone moves the tip by O(1/N),
+/// percent level).
 fn conditioning(elements: usize) -> f64 {
     (elements as f64 / 40.0).powi(4)
 }
@@ -35,21 +36,21 @@ const NUMPY_ACCELERATION_FORM: Tips = [
     (
         40,
         [
-            -0.059343705148006416,
-            -0.13414052003079244,
-            0.13799046452468097,
-            -0.008397122741588695,
-            -0.21960051518870324,
+            -0.059343705148029405,
+            -0.13414052003026497,
+            0.13799046452367328,
+            -0.008397122741617115,
+            -0.21960051518847415,
         ],
     ),
     (
         400,
         [
-            -0.05934345582786774,
-            -0.134141031800703,
-            0.13799106711443307,
-            -0.008397148981955992,
-            -0.21960159217562,
+            -0.05934345586455936,
+            -0.13414103080682283,
+            0.13799106700666366,
+            -0.008397148828706761,
+            -0.219601592217689,
         ],
     ),
 ];

@@ -38,6 +38,20 @@ pub enum InputError {
         /// The rule it breaks.
         rule: String,
     },
+    /// A file is larger than the limit for its kind (or an unbounded stream).
+    #[error(
+        "{file}: larger than the {limit_bytes} bytes ({mib:.0} MiB) allowed for a {what} \
+         (an unbounded stream such as /dev/zero is refused too)",
+        mib = *limit_bytes as f64 / 1048576.0
+    )]
+    TooLarge {
+        /// The file.
+        file: PathBuf,
+        /// What kind of file (`model file`, `record`).
+        what: String,
+        /// The limit, bytes.
+        limit_bytes: u64,
+    },
     /// A line of a record file (CSV) is wrong.
     #[error("{file}, line {line}: {message}")]
     Record {

@@ -25,6 +25,7 @@
 //! (Yan et al., Appl. Sci. 2021, 11, 10129) by equation number.
 #![warn(missing_docs)]
 
+pub mod bounded_read;
 pub mod chassis;
 pub mod closed_form;
 pub mod error;

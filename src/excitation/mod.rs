@@ -8,7 +8,7 @@ mod pulse;
 mod record;
 
 pub use pulse::RectangularPulse;
-pub use record::{PiecewiseLinear, RecordError};
+pub use record::{PiecewiseLinear, RecordError, RecordStart, RECORD_FILE_LIMIT_BYTES};
 
 use serde::Serialize;
 

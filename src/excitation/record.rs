@@ -4,12 +4,34 @@
 //! Times must be non-decreasing. Two samples at the same time make a jump (the value just
 //! before and just after). The signal is zero before its first sample and holds its last
 //! value after its last sample.
+//!
+//! A record that starts after the simulated window ends (logger timestamps, first sample at
+//! t = 1000 s) would drive nothing at all: [`PiecewiseLinear::check_overlap`] detects it and
+//! [`RecordStart::Zero`] shifts the record so that its first sample is at t = 0.
+//!
+//! Record files are read with a size limit ([`RECORD_FILE_LIMIT_BYTES`]); line numbers in
+//! errors count every line of the file (header, comments, blank lines, `\n` or `\r\n`).
 
 use std::path::Path;
 
 use serde::Serialize;
 
 use crate::error::InputError;
+
+/// Largest record file read, bytes (256 MiB, about 15 million `t,value` rows; the text and
+/// the parsed samples then take about 0.7 GB).
+pub const RECORD_FILE_LIMIT_BYTES: u64 = 256 * crate::bounded_read::MIB;
+
+/// Where a record's time axis starts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RecordStart {
+    /// Times as written in the file.
+    #[default]
+    AsIs,
+    /// Shifted so that the first sample is at t = 0 (for logger timestamps).
+    Zero,
+}
 
 /// Piecewise-linear signal through samples `(times[k], values[k])`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -55,6 +77,19 @@ pub enum RecordError {
         index: usize,
         /// The time.
         time: f64,
+    },
+    /// The record starts after the simulated window ends, so the input would be zero
+    /// throughout.
+    #[error(
+        "the record starts at t = {first_time} s, after the simulated window [0, {window_end}] s \
+         ends: the input would be zero throughout (shift the record to start at t = 0, or \
+         simulate past its start)"
+    )]
+    OutsideWindow {
+        /// Time of the first sample, s.
+        first_time: f64,
+        /// End of the simulated window, s.
+        window_end: f64,
     },
     /// Negative time.
     #[error("sample {index}: time {time} s is negative (records start at t >= 0)")]
@@ -112,6 +147,43 @@ impl PiecewiseLinear {
         &self.values
     }
 
+    /// Time of the first sample, s.
+    pub fn start_time(&self) -> f64 {
+        self.times[0]
+    }
+
+    /// Whether the record has a sample inside the simulated window `[0, window_end]` before
+    /// its end, i.e. its first sample is earlier than `window_end` (s).
+    pub fn overlaps_window(&self, window_end: f64) -> bool {
+        self.start_time() < window_end
+    }
+
+    /// [`RecordError::OutsideWindow`] unless [`Self::overlaps_window`].
+    pub fn check_overlap(&self, window_end: f64) -> Result<(), RecordError> {
+        if self.overlaps_window(window_end) {
+            Ok(())
+        } else {
+            Err(RecordError::OutsideWindow {
+                first_time: self.start_time(),
+                window_end,
+            })
+        }
+    }
+
+    /// The record with its time axis as `start` says: unchanged, or shifted by minus its
+    /// first time so that it starts at t = 0. The shift keeps the order of the times
+    /// (rounding is monotone), and the result is checked again.
+    pub fn with_start(self, start: RecordStart) -> Result<Self, RecordError> {
+        match start {
+            RecordStart::AsIs => Ok(self),
+            RecordStart::Zero => {
+                let t0 = self.start_time();
+                let times = self.times.iter().map(|t| t - t0).collect();
+                Self::new(times, self.values)
+            }
+        }
+    }
+
     /// Time of the last sample, s.
     pub fn end_time(&self) -> f64 {
         *self.times.last().expect("non-empty")
@@ -159,10 +231,7 @@ impl PiecewiseLinear {
 
     /// Reads a two-column CSV with header `t,<value_column>` (SI units).
     pub fn read_csv(path: &Path, value_column: &str) -> Result<Self, InputError> {
-        let text = std::fs::read_to_string(path).map_err(|source| InputError::Read {
-            file: path.to_path_buf(),
-            source,
-        })?;
+        let text = crate::bounded_read::read_text_capped(path, RECORD_FILE_LIMIT_BYTES, "record")?;
         Self::parse_csv(&text, path, value_column)
     }
 
@@ -195,12 +264,13 @@ impl PiecewiseLinear {
         let mut times = Vec::new();
         let mut values = Vec::new();
         let mut lines = Vec::new();
+        let mut line_of = LineCounter::new(text.as_bytes());
         for row in reader.records() {
             let row = row.map_err(|e| {
-                let line = e.position().map(|p| p.line() as usize).unwrap_or(0);
+                let line = e.position().map_or(0, |p| line_of.line_at(p.byte()));
                 rec_err(line, format!("malformed row: {e}"))
             })?;
-            let line = row.position().map(|p| p.line() as usize).unwrap_or(0);
+            let line = row.position().map_or(0, |p| line_of.line_at(p.byte()));
             if row.len() != 2 {
                 return Err(rec_err(
                     line,
@@ -225,6 +295,51 @@ impl PiecewiseLinear {
             };
             rec_err(line, e.to_string())
         })
+    }
+}
+
+/// 1-based line numbers of byte offsets met in increasing order, counted from the text
+/// itself (the CSV reader's own line count is off with `\r\n` and blank lines).
+struct LineCounter<'a> {
+    text: &'a [u8],
+    offset: usize,
+    line: usize,
+}
+
+impl<'a> LineCounter<'a> {
+    fn new(text: &'a [u8]) -> Self {
+        Self {
+            text,
+            offset: 0,
+            line: 1,
+        }
+    }
+
+    /// Line of the row starting at byte `offset`, past any line ends and `#` comment lines
+    /// there (the reader may put a row's start on the `\n` of a `\r\n`, a blank line or a
+    /// comment before it); offsets must not decrease between calls (each byte is scanned
+    /// once or twice: linear time in all).
+    fn line_at(&mut self, offset: u64) -> usize {
+        let text = self.text;
+        let mut end = (offset as usize).min(text.len());
+        while end < text.len() && matches!(text[end], b'\r' | b'\n' | b'#') {
+            if text[end] == b'#' {
+                // a comment runs to its line end
+                while end < text.len() && text[end] != b'\n' {
+                    end += 1;
+                }
+            } else {
+                end += 1;
+            }
+        }
+        if end > self.offset {
+            self.line += self.text[self.offset..end]
+                .iter()
+                .filter(|&&b| b == b'\n')
+                .count();
+            self.offset = end;
+        }
+        self.line
     }
 }
 
@@ -254,5 +369,46 @@ mod tests {
         let e = PiecewiseLinear::parse_csv(text, Path::new("f.csv"), "force").unwrap_err();
         let msg = e.to_string();
         assert!(msg.contains("f.csv, line 3"), "{msg}");
+    }
+
+    #[test]
+    fn line_numbers_count_crlf_blank_and_comment_lines() {
+        for (text, line) in [
+            ("t,force\r\n0,1\r\n0.1,x\r\n", 3),
+            ("t,force\n\n0,1\n\n\n0.1,x\n", 6),
+            ("t,force\r\n\r\n0,1\r\n# note\r\n0.1,x\r\n", 5),
+            ("# header note\nt,force\n0,1\n0.1,x\n", 4),
+        ] {
+            let e = PiecewiseLinear::parse_csv(text, Path::new("f.csv"), "force").unwrap_err();
+            let msg = e.to_string();
+            assert!(
+                msg.contains(&format!("f.csv, line {line}:")),
+                "{text:?}: {msg}"
+            );
+        }
+        // a rule broken after parsing (time going back) names the row's line too
+        let text = "t,force\r\n\r\n0,1\r\n1,1\r\n\r\n0.5,1\r\n";
+        let msg = PiecewiseLinear::parse_csv(text, Path::new("f.csv"), "force")
+            .unwrap_err()
+            .to_string();
+        assert!(msg.contains("f.csv, line 6:"), "{msg}");
+    }
+
+    #[test]
+    fn window_overlap_and_shift_to_zero() {
+        let r = PiecewiseLinear::new(vec![1000.0, 1000.5, 1001.0], vec![1.0, 2.0, 3.0]).unwrap();
+        assert!(!r.overlaps_window(5.0));
+        assert!(matches!(
+            r.check_overlap(5.0),
+            Err(RecordError::OutsideWindow {
+                first_time: 1000.0,
+                window_end: 5.0
+            })
+        ));
+        let z = r.clone().with_start(RecordStart::Zero).unwrap();
+        assert_eq!(z.times(), [0.0, 0.5, 1.0]);
+        assert_eq!(z.values(), r.values());
+        assert!(z.check_overlap(5.0).is_ok());
+        assert_eq!(r.clone().with_start(RecordStart::AsIs).unwrap(), r);
     }
 }

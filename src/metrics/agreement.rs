@@ -4,10 +4,18 @@
 //! - correlation: Pearson's `r = cov(x, y) / (sd(x) sd(y))`;
 //! - max abs difference over peak: `max_k |y_k - x_k| / max_k |x_k|`;
 //! - peak relative error: `(max_k |y_k| - max_k |x_k|) / max_k |x_k|`.
+//!
+//! A constant response is a valid result (a zero force, a record outside the simulated
+//! window), but some measures are then undefined: the correlation when either series has
+//! zero variance, both ratios when the reference's peak `max_k |x_k|` is zero.
+//! [`response_agreement`] reports such a measure as `None` (serialised as `null`) and never
+//! panics; [`agreement`] is the strict form for two responses known to vary.
 
 use serde::Serialize;
 
-/// How well a candidate history matches a reference.
+use super::error::MetricsError;
+
+/// How well a candidate history matches a reference (both known to vary).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Agreement {
     /// Pearson correlation, dimensionless.
@@ -18,21 +26,53 @@ pub struct Agreement {
     pub peak_rel_error: f64,
 }
 
-/// Compares `candidate` with `reference`.
-pub fn agreement(reference: &[f64], candidate: &[f64]) -> Agreement {
-    assert_eq!(reference.len(), candidate.len());
+/// How well a candidate history matches a reference; a measure the two series do not define
+/// is `None` (`null` in JSON).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ResponseAgreement {
+    /// Pearson correlation, dimensionless; `None` if either series is constant.
+    pub correlation: Option<f64>,
+    /// Largest absolute difference over the reference's peak |x|; `None` if that peak is 0.
+    pub max_abs_diff_over_peak: Option<f64>,
+    /// Relative error of the peak |x|; `None` if the reference's peak is 0.
+    pub peak_rel_error: Option<f64>,
+}
+
+/// Compares `candidate` with `reference` (same grid); an undefined measure is `None`. The
+/// only error is a length mismatch.
+pub fn response_agreement(
+    reference: &[f64],
+    candidate: &[f64],
+) -> Result<ResponseAgreement, MetricsError> {
+    super::series::check_paired(reference, candidate, 0)?;
     let peak = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let p = peak(reference);
     let diff = reference
         .iter()
         .zip(candidate)
         .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-    Agreement {
-        // two simulated responses: neither is constant, so the metric cannot fail
-        correlation: super::pearson_correlation(candidate, reference)
-            .expect("responses of equal length, not constant"),
-        max_abs_diff_over_peak: diff / p,
-        peak_rel_error: (peak(candidate) - p) / p,
+    let defined = p > 0.0;
+    Ok(ResponseAgreement {
+        correlation: super::pearson_correlation(candidate, reference).ok(),
+        max_abs_diff_over_peak: defined.then(|| diff / p),
+        peak_rel_error: defined.then(|| (peak(candidate) - p) / p),
+    })
+}
+
+/// Compares `candidate` with `reference`, two responses of equal length that both vary.
+///
+/// # Panics
+/// If the lengths differ or a measure is undefined (a constant series); use
+/// [`response_agreement`] for responses that may be constant.
+pub fn agreement(reference: &[f64], candidate: &[f64]) -> Agreement {
+    let a = response_agreement(reference, candidate).expect("responses of equal length");
+    match (a.correlation, a.max_abs_diff_over_peak, a.peak_rel_error) {
+        (Some(correlation), Some(max_abs_diff_over_peak), Some(peak_rel_error)) => Agreement {
+            correlation,
+            max_abs_diff_over_peak,
+            peak_rel_error,
+        },
+        _ => panic!("agreement of a constant response is undefined: {a:?}"),
     }
 }
 
@@ -40,13 +80,38 @@ pub fn agreement(reference: &[f64], candidate: &[f64]) -> Agreement {
 mod tests {
     use super::*;
 
+    /// Scaling by 1.1 is exact up to rounding of a few operations per sample.
+    const EXACT: f64 = 1e-12;
+
     #[test]
     fn identical_and_scaled_series() {
         let x: Vec<f64> = (0..100).map(|k| (k as f64 * 0.1).sin()).collect();
         let y: Vec<f64> = x.iter().map(|v| 1.1 * v).collect();
         let c = agreement(&x, &y);
-        assert!((c.correlation - 1.0).abs() < 1e-12);
-        assert!((c.peak_rel_error - 0.1).abs() < 1e-12);
-        assert!((c.max_abs_diff_over_peak - 0.1).abs() < 1e-12);
+        assert!((c.correlation - 1.0).abs() < EXACT);
+        assert!((c.peak_rel_error - 0.1).abs() < EXACT);
+        assert!((c.max_abs_diff_over_peak - 0.1).abs() < EXACT);
+    }
+
+    #[test]
+    fn constant_series_leave_undefined_measures_out() {
+        let zero = [0.0; 50];
+        let a = response_agreement(&zero, &zero).unwrap();
+        assert_eq!(
+            a,
+            ResponseAgreement {
+                correlation: None,
+                max_abs_diff_over_peak: None,
+                peak_rel_error: None,
+            }
+        );
+        // a constant, non-zero reference: the ratios are defined, the correlation is not
+        let x: Vec<f64> = (0..50).map(|k| (k as f64 * 0.3).sin()).collect();
+        let a = response_agreement(&[2.0; 50], &x).unwrap();
+        assert_eq!(a.correlation, None);
+        assert!(a.max_abs_diff_over_peak.is_some() && a.peak_rel_error.is_some());
+        let json = serde_json::to_string(&response_agreement(&zero, &x).unwrap()).unwrap();
+        assert!(json.contains("\"correlation\":null"), "{json}");
+        assert!(response_agreement(&zero, &x[..10]).is_err());
     }
 }

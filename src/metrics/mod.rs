@@ -21,7 +21,7 @@ mod series;
 mod settling;
 
 pub use abs_difference::max_abs_diff_over_peak;
-pub use agreement::{agreement, Agreement};
+pub use agreement::{agreement, response_agreement, Agreement, ResponseAgreement};
 pub use comparison::{compare_aligned, compare_with_record, Comparison};
 pub use correlation::pearson_correlation;
 pub use damped_fit::{fit_damped_sinusoid, DampedSinusoidFit};
@@ -39,7 +39,7 @@ pub use peaks::{
     find_extrema, find_peaks, find_valleys, refine_extremum, Extremum, ExtremumKind,
     RefinedExtremum,
 };
-pub use period::{dominant_period, upward_zero_crossings};
+pub use period::{dominant_period, downward_zero_crossings, upward_zero_crossings};
 pub use resample::{align_onto_grid, AlignedSeries};
 pub use series::{check_paired, check_series, mean_interval};
 pub use settling::{settling_time, SETTLING_FRACTION};

@@ -40,8 +40,40 @@ pub struct Extremum {
 }
 
 /// Peaks of `x` (sampled at `t`) whose prominence is at least `min_prominence`, in time order.
+///
+/// Linear time: the candidate tops are found in one pass, their prominences in one pass each
+/// way ([`bases_towards`]), so a long noisy record costs O(n) whatever its shape.
 pub fn find_peaks(t: &[f64], x: &[f64], min_prominence: f64) -> Vec<Extremum> {
     assert_eq!(t.len(), x.len(), "one time per sample");
+    let tops = flat_tops(x);
+    let (left, _) = bases_towards(x, tops.iter().map(|&(first, _)| first), Direction::Left);
+    let (right, _) = bases_towards(
+        x,
+        tops.iter().rev().map(|&(_, last)| last),
+        Direction::Right,
+    );
+    let mut out = Vec::new();
+    for (k, &(first, last)) in tops.iter().enumerate() {
+        // `right` was filled from the last top backwards
+        let base = left[k].max(right[tops.len() - 1 - k]);
+        let prominence = x[first] - base;
+        if prominence >= min_prominence {
+            let index = (first + last) / 2;
+            out.push(Extremum {
+                kind: ExtremumKind::Peak,
+                index,
+                time: t[index],
+                value: x[index],
+                prominence,
+            });
+        }
+    }
+    out
+}
+
+/// Candidate peaks: maximal runs `x[first..=last]` of equal samples, higher than the sample
+/// before and the sample after (so never touching the record's ends), in time order.
+fn flat_tops(x: &[f64]) -> Vec<(usize, usize)> {
     let n = x.len();
     let mut out = Vec::new();
     let mut i = 1;
@@ -53,17 +85,7 @@ pub fn find_peaks(t: &[f64], x: &[f64], min_prominence: f64) -> Vec<Extremum> {
                 j += 1;
             }
             if j + 1 < n && x[j + 1] < x[i] {
-                let prominence = prominence_of_peak(x, i, j);
-                if prominence >= min_prominence {
-                    let index = (i + j) / 2;
-                    out.push(Extremum {
-                        kind: ExtremumKind::Peak,
-                        index,
-                        time: t[index],
-                        value: x[index],
-                        prominence,
-                    });
-                }
+                out.push((i, j));
             }
             i = j + 1;
         } else {
@@ -73,24 +95,64 @@ pub fn find_peaks(t: &[f64], x: &[f64], min_prominence: f64) -> Vec<Extremum> {
     out
 }
 
-/// Prominence of the flat top `x[first..=last]`.
-fn prominence_of_peak(x: &[f64], first: usize, last: usize) -> f64 {
-    let v = x[first];
-    let mut left_min = v;
-    for &y in x[..first].iter().rev() {
-        if y > v {
-            break;
+/// Which way [`bases_towards`] walks from a top.
+#[derive(Clone, Copy)]
+enum Direction {
+    Left,
+    Right,
+}
+
+/// For each query index `q` (all increasing in the walking order: increasing for `Left`,
+/// decreasing for `Right`), the lowest sample met when walking from `q` in `direction`
+/// until a sample higher than `x[q]` (or the record's end), `x[q]` included: the base of a
+/// top on that side.
+///
+/// One pass with a stack of "previous higher" samples, each holding the lowest sample
+/// between it and the entry below it. Walking to sample `i`, the entries not higher than
+/// `x[i]` are popped and their lows merged, so the entry left on top is the nearest higher
+/// sample and the merged low is the minimum over everything after it. Every sample is
+/// pushed and popped at most once: O(n) time, O(n) memory at worst (a monotone record).
+/// The minima are the same numbers the walk sample by sample would find, so the result is
+/// bit-identical to it. Also returns the number of stack operations (pushes and pops), at
+/// most `2 n`.
+fn bases_towards(
+    x: &[f64],
+    queries: impl Iterator<Item = usize>,
+    direction: Direction,
+) -> (Vec<f64>, usize) {
+    let n = x.len();
+    let at = |step: usize| match direction {
+        Direction::Left => step,
+        Direction::Right => n - 1 - step,
+    };
+    // (value of the entry, lowest sample after the entry below it, up to this entry)
+    let mut stack: Vec<(f64, f64)> = Vec::new();
+    let mut out = Vec::new();
+    let mut step = 0;
+    let mut operations = 0;
+    for q in queries {
+        let target = match direction {
+            Direction::Left => q,
+            Direction::Right => n - 1 - q,
+        };
+        while step <= target {
+            let v = x[at(step)];
+            let mut low = v;
+            while let Some(&(top, top_low)) = stack.last() {
+                if top > v {
+                    break;
+                }
+                low = low.min(top_low);
+                stack.pop();
+                operations += 1;
+            }
+            stack.push((v, low));
+            operations += 1;
+            step += 1;
         }
-        left_min = left_min.min(y);
+        out.push(stack.last().map_or(x[q], |&(_, low)| low));
     }
-    let mut right_min = v;
-    for &y in &x[last + 1..] {
-        if y > v {
-            break;
-        }
-        right_min = right_min.min(y);
-    }
-    v - left_min.max(right_min)
+    (out, operations)
 }
 
 /// Valleys of `x` whose prominence is at least `min_prominence`, in time order.
@@ -246,6 +308,104 @@ mod tests {
 
     /// A parabola is fitted exactly by a parabola: only rounding remains.
     const EXACT: f64 = 1e-10;
+
+    /// The walk sample by sample (the definition, quadratic at worst): the reference the
+    /// linear pass must reproduce exactly.
+    fn prominence_by_walking(x: &[f64], first: usize, last: usize) -> f64 {
+        let v = x[first];
+        let mut left_min = v;
+        for &y in x[..first].iter().rev() {
+            if y > v {
+                break;
+            }
+            left_min = left_min.min(y);
+        }
+        let mut right_min = v;
+        for &y in &x[last + 1..] {
+            if y > v {
+                break;
+            }
+            right_min = right_min.min(y);
+        }
+        v - left_min.max(right_min)
+    }
+
+    /// Deterministic pseudo-random numbers in [0, 1) (64-bit LCG, top 53 bits).
+    fn uniform(state: &mut u64) -> f64 {
+        *state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (*state >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    #[test]
+    fn linear_pass_equals_the_walk_on_random_records() {
+        let mut seed = 12345u64;
+        for case in 0..400 {
+            let n = 2 + case % 97;
+            // coarse levels give many plateaus and equal neighbours; a trend gives long walks
+            let levels = [3.0, 10.0, 1e6][case % 3];
+            let trend = [0.0, 0.05, -0.05][(case / 3) % 3];
+            let x: Vec<f64> = (0..n)
+                .map(|k| (uniform(&mut seed) * levels).floor() + trend * k as f64)
+                .collect();
+            let t = grid(n, 1.0);
+            let fast = find_peaks(&t, &x, f64::NEG_INFINITY);
+            let tops = flat_tops(&x);
+            assert_eq!(fast.len(), tops.len());
+            for (e, &(first, last)) in fast.iter().zip(&tops) {
+                assert_eq!(e.index, (first + last) / 2);
+                let walked = prominence_by_walking(&x, first, last);
+                assert_eq!(
+                    e.prominence.to_bits(),
+                    walked.to_bits(),
+                    "case {case}: {x:?}"
+                );
+            }
+        }
+    }
+
+    /// Steps the sample-by-sample walk takes to find every top's two bases.
+    fn walk_steps(x: &[f64]) -> usize {
+        flat_tops(x)
+            .iter()
+            .map(|&(first, last)| {
+                let v = x[first];
+                let left = x[..first].iter().rev().take_while(|&&y| y <= v).count();
+                let right = x[last + 1..].iter().take_while(|&&y| y <= v).count();
+                left + right + 2
+            })
+            .sum()
+    }
+
+    #[test]
+    fn cost_is_linear_on_a_rising_record_of_wiggles() {
+        // peaks at odd k on a rising trend: every walk to the left runs back to the start
+        // (about n^2 / 4 steps in all), the stack pass pushes and pops each sample once
+        let rising = |n: usize| -> Vec<f64> {
+            (0..n)
+                .map(|k| 0.1 * k as f64 + if k % 2 == 1 { 1.0 } else { 0.0 })
+                .collect()
+        };
+        for n in [1_000usize, 10_000, 100_000, 1_000_000] {
+            let x = rising(n);
+            let tops = flat_tops(&x);
+            assert_eq!(tops.len(), (n - 1) / 2);
+            let (_, left) = bases_towards(&x, tops.iter().map(|&(f, _)| f), Direction::Left);
+            let (_, right) =
+                bases_towards(&x, tops.iter().rev().map(|&(_, l)| l), Direction::Right);
+            assert!(left <= 2 * n && right <= 2 * n, "n = {n}: {left} + {right}");
+            if n <= 10_000 {
+                // the walk is quadratic on the same record (too slow to count above 1e4)
+                assert!(walk_steps(&x) >= n * n / 5, "n = {n}: {}", walk_steps(&x));
+            }
+        }
+        // the answer: right base x[k + 1] (the walk left reaches 0 at the start, lower)
+        let x = rising(1001);
+        let p = find_peaks(&grid(x.len(), 1.0), &x, 0.0);
+        assert_eq!(p[10].index, 21);
+        assert_eq!(p[10].prominence, x[21] - x[22]);
+    }
 
     fn grid(n: usize, dt: f64) -> Vec<f64> {
         (0..n).map(|k| k as f64 * dt).collect()

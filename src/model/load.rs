@@ -1,9 +1,14 @@
-//! Reading a model file from disk or from the embedded defaults.
+//! Reading a model file from disk or from the embedded defaults. A model file is a few
+//! kilobytes of TOML; anything above [`MODEL_FILE_LIMIT_BYTES`] is refused before it is parsed.
 
 use std::path::Path;
 
 use super::{Model, ModelFile};
 use crate::error::InputError;
+
+/// Largest model file read, bytes (64 MiB: four orders of magnitude above a real model file,
+/// far below the memory budget).
+pub const MODEL_FILE_LIMIT_BYTES: u64 = 64 * crate::bounded_read::MIB;
 
 /// The default model (SWAN3WP-500, type A section), embedded in the binary.
 pub const DEFAULT_MODEL_TOML: &str = include_str!("../../models/swan3wp500.toml");
@@ -25,10 +30,8 @@ pub fn load_model(path: Option<&Path>) -> Result<Model, InputError> {
     match path {
         None => parse_model(DEFAULT_MODEL_TOML, "<embedded default model>"),
         Some(p) => {
-            let text = std::fs::read_to_string(p).map_err(|source| InputError::Read {
-                file: p.to_path_buf(),
-                source,
-            })?;
+            let text =
+                crate::bounded_read::read_text_capped(p, MODEL_FILE_LIMIT_BYTES, "model file")?;
             parse_model(&text, &p.display().to_string())
         }
     }

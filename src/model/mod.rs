@@ -6,6 +6,8 @@ mod param;
 mod validated;
 
 pub use file::*;
-pub use load::{load_model, parse_model, DEFAULT_MODEL_TOML, DEFAULT_MODEL_TYPE_B_TOML};
+pub use load::{
+    load_model, parse_model, DEFAULT_MODEL_TOML, DEFAULT_MODEL_TYPE_B_TOML, MODEL_FILE_LIMIT_BYTES,
+};
 pub use param::Param;
 pub use validated::*;

@@ -9,5 +9,5 @@ mod write;
 pub use metrics_report::{format_compare_text, format_damping_text, CompareReport, DampingReport};
 pub use summary::*;
 pub use text::format_text;
-pub use timeseries::Table;
+pub use timeseries::{write_number, Table, MAX_NUMBER_CHARS, POSITIONAL_MAX, POSITIONAL_MIN};
 pub use write::write_outputs;

@@ -1,5 +1,13 @@
-//! Tables as CSV: one row per sample or case, named columns, SI units. Numbers are written in
-//! Rust's shortest round-trip form; a missing value is an empty cell (never `NaN`).
+//! Tables as CSV: one row per sample or case, named columns, SI units. A missing value is an
+//! empty cell (never `NaN`).
+//!
+//! Numbers are written with the fewest digits that read back to the same `f64` (shortest
+//! round trip), in positional notation (`0.0123`, `4800`) for magnitudes in
+//! [`POSITIONAL_MIN`, `POSITIONAL_MAX`) and zero, and in exponent notation (`1e-170`,
+//! `6.02214076e23`) outside it. Rust's `{}` alone never uses an exponent, so a decayed
+//! `1e-170` took 172 characters; `ryu` (serde_json's choice) would write every integer as
+//! `4800.0` and change every existing table. This rule keeps the positional text of all
+//! ordinary values unchanged and bounds a cell at [`MAX_NUMBER_CHARS`] characters.
 
 use std::io::Write;
 
@@ -20,19 +28,39 @@ impl Column {
     }
 
     fn write_cell(&self, row: usize, out: &mut String) {
-        use std::fmt::Write as _;
         match self {
-            Column::Number(v) => {
-                let _ = write!(out, "{}", v[row]);
-            }
+            Column::Number(v) => write_number(v[row], out),
             Column::Optional(v) => {
                 if let Some(x) = v[row] {
-                    let _ = write!(out, "{x}");
+                    write_number(x, out);
                 }
             }
             Column::Text(v) => out.push_str(&v[row]),
         }
     }
+}
+
+/// Smallest magnitude written in positional notation: `0.00001234567890123456` (22
+/// characters) is still short.
+pub const POSITIONAL_MIN: f64 = 1e-5;
+
+/// Magnitude from which the exponent form is used: below it the 17 significant digits of an
+/// `f64` cover the integer part, so no padding zeros appear.
+pub const POSITIONAL_MAX: f64 = 1e16;
+
+/// Longest cell [`write_number`] writes for a finite number: sign, `0.0000`, 17 digits
+/// (positional), or sign, 17 digits, point, `e-324` (exponent).
+pub const MAX_NUMBER_CHARS: usize = 24;
+
+/// Appends `x` in the shortest round-trip form described in the module doc.
+pub fn write_number(x: f64, out: &mut String) {
+    use std::fmt::Write as _;
+    let magnitude = x.abs();
+    let _ = if x == 0.0 || (POSITIONAL_MIN..POSITIONAL_MAX).contains(&magnitude) {
+        write!(out, "{x}")
+    } else {
+        write!(out, "{x:e}")
+    };
 }
 
 /// A set of equally long named columns.

@@ -102,6 +102,23 @@ pub enum NumericalError {
         /// Failing pivot index.
         index: usize,
     },
+    /// A computation would need more memory than the stated budget, so it is refused before
+    /// it starts.
+    #[error(
+        "{what} would need about {needed_mib:.0} MiB, above the {limit_mib:.0} MiB budget: {hint}",
+        needed_mib = *needed_bytes as f64 / 1048576.0,
+        limit_mib = *limit_bytes as f64 / 1048576.0
+    )]
+    OverBudget {
+        /// What was to be computed.
+        what: String,
+        /// Memory it would need, bytes.
+        needed_bytes: u64,
+        /// The budget, bytes.
+        limit_bytes: u64,
+        /// What to do instead.
+        hint: String,
+    },
     /// A root or fit did not converge.
     #[error("{what} did not converge: {detail}")]
     NoConvergence {

@@ -371,3 +371,30 @@ fn deeply_nested_model_text_is_an_error_not_a_stack_overflow() {
         assert!(parse_model(&text, "deep.toml").is_err());
     }
 }
+
+#[test]
+fn item2_a_diffsol_run_beyond_the_memory_budget_is_refused_before_it_allocates() {
+    use boomdyn::fe::adaptive::{probe_bytes, ADAPTIVE_MEMORY_BUDGET_BYTES};
+    use boomdyn::fe::simulate::simulate;
+    use boomdyn::fe::{FeRequest, Solver};
+    // 5000 elements: 2 DOFs per node, 2 states per DOF, 4 cascade states
+    let nstates = 4 * 5000 + 4;
+    assert!(probe_bytes(nstates) > ADAPTIVE_MEMORY_BUDGET_BYTES);
+    let m = model();
+    let cf = pulse_response(&m, 4800.0);
+    let excitation = boomdyn::excitation::Excitation::Pulse(RectangularPulse {
+        amplitude: 4800.0,
+        duration: m.pulse_duration_at(m.default_speed),
+    });
+    let request = FeRequest {
+        elements: 5000,
+        solver: Solver::diffsol(),
+        ..FeRequest::default()
+    };
+    let e = simulate(&m, &request, &excitation, &cf, DT_S, STEPS, 1).unwrap_err();
+    let msg = e.to_string();
+    assert!(
+        msg.contains("MiB budget") && msg.contains("2048 MiB"),
+        "{msg}"
+    );
+}

@@ -10,6 +10,15 @@
 //! `u2' = -v1' - (c2 u2 + k2 z2) / m2`. The input (the axle force or the root acceleration)
 //! is a piecewise-linear record: the solver stops at each of its samples, so that a kink or
 //! a jump of the input is always at a step boundary, never inside a step.
+//!
+//! Memory: diffsol 0.19's builder finds the sparsity of the Jacobian and of the mass matrix
+//! by probing every column at once with a vector of `n^2` lanes (`n` states), held twice on
+//! the device side and once copied to the host, so building the problem takes about
+//! `24 n^2` bytes even though the matrices and their LU are sparse (5000 elements: n = 20004,
+//! 9.6 GB). [`probe_bytes`] states that cost and runs above [`ADAPTIVE_MEMORY_BUDGET_BYTES`]
+//! are refused before anything is allocated. Removing the probe needs the equations given to
+//! diffsol with their sparsity (`OdeBuilder::build_from_eqn` with operators that assemble
+//! K, C and M directly).
 
 use std::cell::Cell;
 
@@ -31,6 +40,16 @@ pub const REFERENCE_ATOL: f64 = 1e-11;
 
 /// Largest number of adaptive steps before giving up.
 pub const MAX_ADAPTIVE_STEPS: usize = 5_000_000;
+
+/// Largest memory the adaptive reference may take, bytes (2 GiB, the command-line budget).
+pub const ADAPTIVE_MEMORY_BUDGET_BYTES: u64 = 2 << 30;
+
+/// Bytes diffsol's sparsity probe allocates for `nstates` states: `3 * 8 * nstates^2`
+/// (two device vectors of `nstates^2` lanes and one host copy; see the module doc).
+pub fn probe_bytes(nstates: usize) -> u64 {
+    let n = nstates as u64;
+    n.saturating_mul(n).saturating_mul(24)
+}
 
 /// What drives the adaptive run.
 #[derive(Debug, Clone, Copy)]
@@ -85,6 +104,15 @@ pub fn integrate_adaptive(
     };
     let ns = if stages.is_some() { 4 } else { 0 };
     let nstates = ns + 2 * n;
+    let needed_bytes = probe_bytes(nstates);
+    if needed_bytes > ADAPTIVE_MEMORY_BUDGET_BYTES {
+        return Err(NumericalError::OverBudget {
+            what: format!("the adaptive (diffsol) reference with {nstates} states"),
+            needed_bytes,
+            limit_bytes: ADAPTIVE_MEMORY_BUDGET_BYTES,
+            hint: "use fewer elements, or the Newmark or HHT solver".into(),
+        });
+    }
     // the input on the current segment: (t_a, s_a, t_b, s_b), linear in between
     let segment = Cell::new((0.0f64, 0.0f64, 1.0f64, 0.0f64));
     let input = |t: f64| {

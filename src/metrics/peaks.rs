@@ -42,7 +42,8 @@ pub struct Extremum {
 /// Peaks of `x` (sampled at `t`) whose prominence is at least `min_prominence`, in time order.
 ///
 /// Linear time: the candidate tops are found in one pass, their prominences in one pass each
-/// way ([`bases_towards`]), so a long noisy record costs O(n) whatever its shape.
+/// way (a stack of "previous higher" samples), so a long noisy record costs O(n) whatever
+/// its shape.
 pub fn find_peaks(t: &[f64], x: &[f64], min_prominence: f64) -> Vec<Extremum> {
     assert_eq!(t.len(), x.len(), "one time per sample");
     let tops = flat_tops(x);

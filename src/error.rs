@@ -38,6 +38,20 @@ pub enum InputError {
         /// The rule it breaks.
         rule: String,
     },
+    /// A file is larger than the limit for its kind (or an unbounded stream).
+    #[error(
+        "{file}: larger than the {limit_bytes} bytes ({mib:.0} MiB) allowed for a {what} \
+         (an unbounded stream such as /dev/zero is refused too)",
+        mib = *limit_bytes as f64 / 1048576.0
+    )]
+    TooLarge {
+        /// The file.
+        file: PathBuf,
+        /// What kind of file (`model file`, `record`).
+        what: String,
+        /// The limit, bytes.
+        limit_bytes: u64,
+    },
     /// A line of a record file (CSV) is wrong.
     #[error("{file}, line {line}: {message}")]
     Record {
@@ -92,6 +106,23 @@ pub enum NumericalError {
         matrix: String,
         /// Failing pivot index.
         index: usize,
+    },
+    /// A computation would need more memory than the stated budget, so it is refused before
+    /// it starts.
+    #[error(
+        "{what} would need about {needed_mib:.0} MiB, above the {limit_mib:.0} MiB budget: {hint}",
+        needed_mib = *needed_bytes as f64 / 1048576.0,
+        limit_mib = *limit_bytes as f64 / 1048576.0
+    )]
+    OverBudget {
+        /// What was to be computed.
+        what: String,
+        /// Memory it would need, bytes.
+        needed_bytes: u64,
+        /// The budget, bytes.
+        limit_bytes: u64,
+        /// What to do instead.
+        hint: String,
     },
     /// A root or fit did not converge.
     #[error("{what} did not converge: {detail}")]

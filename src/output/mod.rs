@@ -15,5 +15,5 @@ pub use metrics_report::{format_compare_text, format_damping_text, CompareReport
 pub use modes::format_modes_text;
 pub use summary::*;
 pub use text::format_text;
-pub use timeseries::Table;
+pub use timeseries::{write_number, Table, MAX_NUMBER_CHARS, POSITIONAL_MAX, POSITIONAL_MIN};
 pub use write::write_outputs;

@@ -6,6 +6,7 @@ mod chassis;
 mod cli;
 mod closed_form;
 mod fe;
+mod hardening;
 mod metrics;
 mod model;
 #[cfg(feature = "report")]

@@ -9,7 +9,11 @@
 //!   with the set-up (assembly and factorisation); diffsol ESDIRK34 (rtol 1e-8) on it;
 //!   modal superposition (10 modes) over the same pulse (DampedBoom's own Rayleigh fit and
 //!   load);
-//! - `modal_analysis/N`: the damped boom's modal analysis and Rayleigh fit;
+//! - `modal_analysis/N`: the damped boom's modal analysis and Rayleigh fit (assembly
+//!   included), N = 40, 400, 10 000;
+//! - `mode_solve/{lanczos_10,lanczos_24,dense_all}/N`: the mode solve alone on an assembled
+//!   beam: the lowest 10 or 24 modes by Lanczos (the path of every mesh), N = 400, 10 000,
+//!   and every mode by the dense oracle, N = 400;
 //! - `modal_step/10`: one step of the modal fast path with 10 modes.
 
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion, Throughput};
@@ -21,7 +25,9 @@ use boomdyn::fe::boom::DampedBoom;
 use boomdyn::fe::coupled::coupled_system;
 use boomdyn::fe::modal_stepper::ModalStepper;
 use boomdyn::fe::one_way::one_way_system;
-use boomdyn::fe::{DampingModel, LinearDynamics, NewmarkParameters, NewmarkStepper};
+use boomdyn::fe::{
+    beam_modes, beam_modes_lowest, DampingModel, LinearDynamics, NewmarkParameters, NewmarkStepper,
+};
 use boomdyn::model::load_model;
 use boomdyn::reference::peer_problem::{PEER_DT, PEER_STEPS};
 use boomdyn::reference::{PeerProblem, UniformCantilever};
@@ -163,11 +169,31 @@ fn peer_transient(c: &mut Criterion) {
 fn modal(c: &mut Criterion) {
     let mut group = c.benchmark_group("modal_analysis");
     group.sample_size(10);
-    for elements in [40usize, 400] {
+    for elements in [40usize, 400, 10_000] {
         let mesh = UniformCantilever::type_a().mesh(elements);
         group.bench_with_input(BenchmarkId::from_parameter(elements), &elements, |b, _| {
             b.iter(|| DampedBoom::new(mesh, DampingModel::default(), 0.12).unwrap())
         });
+    }
+    group.finish();
+    let mut group = c.benchmark_group("mode_solve");
+    group.sample_size(10);
+    for elements in [400usize, 10_000] {
+        let beam = UniformCantilever::type_a().mesh(elements).assemble();
+        for count in [10usize, 24] {
+            group.bench_with_input(
+                BenchmarkId::new(format!("lanczos_{count}"), elements),
+                &elements,
+                |b, _| b.iter(|| beam_modes_lowest(&beam, count).unwrap()),
+            );
+        }
+        if elements <= 400 {
+            group.bench_with_input(
+                BenchmarkId::new("dense_all", elements),
+                &elements,
+                |b, _| b.iter(|| beam_modes(&beam).unwrap()),
+            );
+        }
     }
     group.finish();
     let mut group = c.benchmark_group("modal_step");

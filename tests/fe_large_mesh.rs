@@ -1,4 +1,4 @@
-//! Meshes above the dense modal limit: the subspace iteration's lowest modes agree with the
+//! Large meshes: the Lanczos path's lowest modes agree with the
 //! dense eigensolver, and a 4000-element boom builds (Rayleigh fit from its lowest modes)
 //! and steps.
 
@@ -18,7 +18,7 @@ const SHAPE_TOLERANCE: f64 = 1e-6;
 const LARGE_MESH_FREQUENCY_TOLERANCE: f64 = 1e-6;
 
 #[test]
-fn subspace_modes_match_dense_modes() {
+fn lowest_modes_match_dense_modes() {
     let beam = UniformCantilever::type_a().mesh(120).assemble();
     let dense = beam_modes(&beam).unwrap();
     let low = beam_modes_lowest(&beam, 12).unwrap();

@@ -5,18 +5,17 @@ use serde::Serialize;
 
 use super::damping::{modal_damping_matrix, DampingModel, Rayleigh};
 use super::mesh::{BeamMesh, ClampedBeam};
-use super::modal::{beam_modes_up_to, BeamModes, DENSE_MODAL_MAX_DOFS};
+use super::modal::{beam_modes, beam_modes_covering, BeamModes, DENSE_MODAL_MAX_DOFS};
 use super::profile::SymmetricProfile;
 use crate::error::{Error, NumericalError};
 
-/// Largest number of elements accepted for a boom. Up to [`DENSE_MODAL_MAX_DOFS`] / 2
-/// elements every mode is solved (dense, O(n^3)); above, the lowest [`LARGE_MESH_MODES`] by
-/// subspace iteration (O(n)), and the step is O(n) too: the cap only bounds memory and
-/// run time (20 000 DOFs, a few MB per matrix, about 0.2 ms per step).
+/// Largest number of elements accepted for a boom. Every mesh gets its lowest modes by
+/// Lanczos (O(n)) and the step is O(n) too: the cap only bounds memory and run time (20 000
+/// DOFs, a few MB per matrix, about 0.2 ms per step).
 pub const MAX_ELEMENTS: usize = 10_000;
 
-/// Modes solved for a mesh above the dense limit: the report's and the Rayleigh fit's
-/// (fitting modes must lie among them), and the step guard's.
+/// Modes solved at least (the report's and the Rayleigh fit's: fitting modes must lie among
+/// them); [`DampedBoom::with_modes`] asks for more.
 pub const LARGE_MESH_MODES: usize = 24;
 
 /// The FE boom with its damping.
@@ -24,8 +23,8 @@ pub const LARGE_MESH_MODES: usize = 24;
 pub struct DampedBoom {
     /// K, M and the rigid inertia load.
     pub beam: ClampedBeam,
-    /// The mesh's modes: all of them up to [`DENSE_MODAL_MAX_DOFS`], else the lowest
-    /// [`LARGE_MESH_MODES`].
+    /// The mesh's lowest modes (at least [`LARGE_MESH_MODES`], or all of them under modal
+    /// damping).
     pub modes: BeamModes,
     /// The damping model used.
     pub damping_model: DampingModel,
@@ -49,11 +48,25 @@ pub struct ModeDamping {
 }
 
 impl DampedBoom {
-    /// Assembles the mesh, solves its modes and builds `C` for `damping_ratio` (the model's).
+    /// Assembles the mesh, solves its lowest [`LARGE_MESH_MODES`] modes and builds `C` for
+    /// `damping_ratio` (the model's).
     pub fn new(
         mesh: BeamMesh,
         damping_model: DampingModel,
         damping_ratio: f64,
+    ) -> Result<Self, Error> {
+        Self::with_modes(mesh, damping_model, damping_ratio, LARGE_MESH_MODES, 0.0)
+    }
+
+    /// As [`DampedBoom::new`], solving at least `count` modes and at least one above
+    /// `cover_angular_frequency` (rad/s; a step guard's or a modal path's band), or every mode
+    /// under modal damping (dense).
+    pub fn with_modes(
+        mesh: BeamMesh,
+        damping_model: DampingModel,
+        damping_ratio: f64,
+        count: usize,
+        cover_angular_frequency: f64,
     ) -> Result<Self, Error> {
         if mesh.elements < 1 || mesh.elements > MAX_ELEMENTS {
             return Err(crate::InputError::invalid(
@@ -65,7 +78,10 @@ impl DampedBoom {
             .into());
         }
         let beam = mesh.assemble();
-        let modes = beam_modes_up_to(&beam, LARGE_MESH_MODES)?;
+        let modes = match damping_model {
+            DampingModel::Modal if beam.mass.order() <= DENSE_MODAL_MAX_DOFS => beam_modes(&beam)?,
+            _ => beam_modes_covering(&beam, count.max(LARGE_MESH_MODES), cover_angular_frequency)?,
+        };
         let w = &modes.basis.angular_frequency;
         if matches!(damping_model, DampingModel::Modal) && w.len() < beam.mass.order() {
             return Err(crate::InputError::invalid(

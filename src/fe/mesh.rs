@@ -146,12 +146,21 @@ impl BeamMesh {
 }
 
 impl ClampedBeam {
-    /// Static deflection under the load `f`: `K u = f`.
+    /// Static deflection under the load `f`: `K u = f`, by statics
+    /// ([`super::linalg::cantilever_flexibility`]: the factorised `K` loses about `eps (L /
+    /// h)^4` of a smooth deflection, 20 % at 10 000 elements).
     pub fn static_deflection(&self, f: &[f64]) -> Result<Vec<f64>, crate::NumericalError> {
-        let chol = self.stiffness.cholesky("beam stiffness K")?;
         let mut u = f.to_vec();
-        chol.solve_in_place(&mut u);
-        Ok(u)
+        super::linalg::cantilever_flexibility::CantileverFlexibility::new(&self.mesh)
+            .solve_in_place(&mut u);
+        if u.iter().all(|v| v.is_finite()) {
+            Ok(u)
+        } else {
+            Err(crate::NumericalError::NotPositiveDefinite {
+                matrix: "beam stiffness K (flexibility solve)".into(),
+                index: 0,
+            })
+        }
     }
 
     /// Total mass of the beam, `1_a^T M_aa 1_a = rho A L`, kg.

@@ -17,6 +17,8 @@
 
 use faer::{Mat, Side};
 
+use super::eigen::lanczos::lowest_modes;
+use super::linalg::cantilever_flexibility::CantileverFlexibility;
 use super::mesh::ClampedBeam;
 use super::profile::SymmetricProfile;
 use crate::error::NumericalError;
@@ -147,29 +149,47 @@ pub fn beam_modes(beam: &ClampedBeam) -> Result<BeamModes, NumericalError> {
     ))
 }
 
-/// The lowest `count` modes of a clamped beam by subspace iteration
-/// ([`super::subspace::lowest_modes`]: linear in the mesh), refined, signed and with
-/// participation factors exactly as [`beam_modes`].
+/// The lowest `count` modes of a clamped beam by shift-invert Lanczos
+/// ([`super::eigen::lanczos::lowest_modes`]: linear in the mesh) with `K^-1` by statics
+/// ([`super::linalg::cantilever_flexibility`]: no loss of digits at any mesh), refined, signed
+/// and with participation factors exactly as [`beam_modes`] (the dense oracle).
 pub fn beam_modes_lowest(beam: &ClampedBeam, count: usize) -> Result<BeamModes, NumericalError> {
     let count = count.min(beam.mass.order());
+    let flexibility = CantileverFlexibility::new(&beam.mesh);
+    let solve = |b: &mut [f64]| flexibility.solve_in_place(b);
     Ok(finish_beam_modes(
         beam,
-        super::subspace::lowest_modes(&beam.stiffness, &beam.mass, count)?,
+        lowest_modes(&solve, &beam.mass, count)?,
     ))
 }
 
-/// Largest number of DOFs for which the modal analysis solves every mode densely (O(n^3):
-/// about a second at 2000 DOFs); larger meshes get their lowest modes only.
-pub const DENSE_MODAL_MAX_DOFS: usize = 2000;
-
-/// All modes (dense) up to [`DENSE_MODAL_MAX_DOFS`], else the lowest `count`.
+/// The modal path of every mesh: the lowest `count` modes ([`beam_modes_lowest`]).
 pub fn beam_modes_up_to(beam: &ClampedBeam, count: usize) -> Result<BeamModes, NumericalError> {
-    if beam.mass.order() <= DENSE_MODAL_MAX_DOFS {
-        beam_modes(beam)
-    } else {
-        beam_modes_lowest(beam, count)
+    beam_modes_lowest(beam, count)
+}
+
+/// The lowest `count` modes and more, doubling the count until the highest solved mode lies
+/// above `cover_angular_frequency` (rad/s) or every mode is solved.
+pub fn beam_modes_covering(
+    beam: &ClampedBeam,
+    count: usize,
+    cover_angular_frequency: f64,
+) -> Result<BeamModes, NumericalError> {
+    let n = beam.mass.order();
+    let mut count = count.clamp(1, n);
+    loop {
+        let modes = beam_modes_lowest(beam, count)?;
+        let top = modes.modes.last().map_or(0.0, |m| m.angular_frequency);
+        if top > cover_angular_frequency || count == n {
+            return Ok(modes);
+        }
+        count = (2 * count).min(n);
     }
 }
+
+/// Largest number of DOFs for which every mode is solved (densely, O(n^3): about a second at
+/// 2000 DOFs), which only modal damping needs.
+pub const DENSE_MODAL_MAX_DOFS: usize = 2000;
 
 fn finish_beam_modes(beam: &ClampedBeam, mut basis: ModalBasis) -> BeamModes {
     let n = beam.mass.order();

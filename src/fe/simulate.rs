@@ -15,7 +15,7 @@ use super::boom::{DampedBoom, ModeDamping};
 use super::coupled::coupled_system;
 use super::damping::{DampingModel, Rayleigh};
 use super::element::MassKind;
-use super::guards::step_warnings;
+use super::guards::{step_warnings, MIN_STEPS_PER_PERIOD};
 use super::mesh::BeamMesh;
 use super::modal_stepper::{integrate_modal, retained_modes};
 use super::newmark::{integrate, NewmarkParameters, DEFAULT_HHT_ALPHA};
@@ -156,7 +156,16 @@ pub fn simulate(
         section: model.boom.section,
         mass_kind: request.mass_kind,
     };
-    let boom = DampedBoom::new(mesh, request.damping, model.boom.damping_ratio)?;
+    // the modes the report, the step guard and the modal path read: the first
+    // max(modes_that_matter, REPORTED_MODES), and every one the step resolves
+    let resolved_band = 2.0 * std::f64::consts::PI / (MIN_STEPS_PER_PERIOD * dt);
+    let boom = DampedBoom::with_modes(
+        mesh,
+        request.damping,
+        model.boom.damping_ratio,
+        modes_that_matter.max(REPORTED_MODES),
+        resolved_band,
+    )?;
     let t_end = steps as f64 * dt;
     let force_record = |e: &Excitation| -> Option<PiecewiseLinear> {
         match e {

@@ -1,0 +1,207 @@
+//! The lowest modes of `K phi = w^2 M phi` by shift-invert Lanczos (shift 0) with full
+//! reorthogonalisation: linear in the mesh, where the dense solver of
+//! [`crate::fe::modal::solve_modes`] (kept as the test oracle) is cubic.
+//!
+//! The operator `A = K^-1 M` is self-adjoint in the `M` inner product `<x, y> = x^T M y`, and
+//! its eigenvalues `mu_i = 1 / w_i^2` are largest for the lowest modes, which a Krylov space
+//! of `A` finds first. With `q_0` M-normalised, one step is
+//!
+//! `r = K^-1 (M q_j)`, `alpha_j = (M q_j)^T r`, `r -= alpha_j q_j + beta_(j-1) q_(j-1)`, then
+//! `r -= sum_(i <= j) ((M q_i)^T r) q_i` (twice: full reorthogonalisation),
+//! `beta_j = sqrt(r^T M r)`, `q_(j+1) = r / beta_j`,
+//!
+//! so that `A Q_m = Q_m T_m + beta_(m-1) q_m e_m^T` with `T_m` tridiagonal (`alpha` on the
+//! diagonal, `beta` beside it). The Ritz pairs `T_m s = theta s`, `x = Q_m s` are
+//! M-orthonormal, and the M-norm of the residual `A x - theta x` is `|beta_(m-1) s_m|`: a
+//! wanted pair counts as converged when it is below [`LANCZOS_RESIDUAL_TOLERANCE`]` theta`.
+//! The start vector is `K^-1 M` of a fixed pseudo-random vector, so that every Krylov vector
+//! lies in the range of `A`, where the stiff modes are damped by `mu_j` (their share of the
+//! strain energy, which the Rayleigh quotient refinement reads, stays small).
+//!
+//! Cost: one `K^-1` solve and one `M` product per step, `O(m n)` for the reorthogonalisation,
+//! `O(m^3)` for the small eigenproblems; memory `2 m n` (the vectors `q_i` and `M q_i`),
+//! with `m` about `count + 20` for the cantilever, whose `mu_i` fall like `(2 i - 1)^-4`.
+
+use faer::{Mat, Side};
+
+use crate::error::NumericalError;
+use crate::fe::modal::ModalBasis;
+use crate::fe::profile::SymmetricProfile;
+
+/// Relative M-norm residual `|beta s_m| / theta` below which a Ritz pair is converged. The
+/// shapes' error is then about this over the relative gap to the next mode (at least 6 % for
+/// the first 24 cantilever modes), and the Rayleigh quotient's error its square.
+pub const LANCZOS_RESIDUAL_TOLERANCE: f64 = 1e-11;
+
+/// Lanczos steps allowed beyond the wanted count before giving up.
+pub const LANCZOS_EXTRA_STEPS: usize = 100;
+
+/// How often (in steps) the small eigenproblem is solved to test convergence.
+const CONVERGENCE_CHECK_INTERVAL: usize = 4;
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn axpy(c: f64, x: &[f64], y: &mut [f64]) {
+    y.iter_mut().zip(x).for_each(|(a, b)| *a += c * b);
+}
+
+/// The eigenpairs of the symmetric tridiagonal `T` (`alpha` diagonal, `beta` off-diagonal),
+/// `theta` descending, with the vectors' last components and the vectors themselves.
+fn tridiagonal_eigen(alpha: &[f64], beta: &[f64]) -> Result<(Vec<f64>, Mat<f64>), NumericalError> {
+    let m = alpha.len();
+    let mut t = Mat::<f64>::zeros(m, m);
+    for i in 0..m {
+        t[(i, i)] = alpha[i];
+        if i + 1 < m {
+            t[(i + 1, i)] = beta[i];
+            t[(i, i + 1)] = beta[i];
+        }
+    }
+    let evd = t
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|e| NumericalError::NoConvergence {
+            what: "Lanczos tridiagonal eigensolver".into(),
+            detail: format!("{e:?}"),
+        })?;
+    let s = evd.S().column_vector();
+    let u = evd.U();
+    // ascending -> descending
+    let theta = (0..m).rev().map(|k| s[k]).collect();
+    let mut vectors = Mat::<f64>::zeros(m, m);
+    for (c, k) in (0..m).rev().enumerate() {
+        for i in 0..m {
+            vectors[(i, c)] = u[(i, k)];
+        }
+    }
+    Ok((theta, vectors))
+}
+
+/// The lowest `count` eigenpairs of `K phi = w^2 M phi`, ascending, mass-normalised, given
+/// `solve_stiffness` (`b -> K^-1 b` in place) and `M` (see the module doc).
+pub fn lowest_modes(
+    solve_stiffness: &dyn Fn(&mut [f64]),
+    mass: &SymmetricProfile,
+    count: usize,
+) -> Result<ModalBasis, NumericalError> {
+    let n = mass.order();
+    assert!(count >= 1 && count <= n, "1 <= count <= order");
+    let max_steps = n.min(count + LANCZOS_EXTRA_STEPS);
+    // start: K^-1 M of a fixed LCG vector (no low mode is missing from it)
+    let mut seed: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut start: Vec<f64> = (0..n)
+        .map(|_| {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        })
+        .collect();
+    let mut r = vec![0.0; n];
+    mass.mul_vec(&start, &mut r);
+    solve_stiffness(&mut r);
+    mass.mul_vec(&r, &mut start);
+    let mut q: Vec<Vec<f64>> = Vec::with_capacity(max_steps + 1);
+    let mut mq: Vec<Vec<f64>> = Vec::with_capacity(max_steps + 1);
+    let norm = dot(&r, &start).sqrt();
+    if !(norm.is_finite() && norm > 0.0) {
+        return Err(NumericalError::NoConvergence {
+            what: "Lanczos".into(),
+            detail: format!("start vector has M-norm {norm}"),
+        });
+    }
+    q.push(r.iter().map(|v| v / norm).collect());
+    mq.push(start.iter().map(|v| v / norm).collect());
+    let mut alpha: Vec<f64> = Vec::with_capacity(max_steps);
+    let mut beta: Vec<f64> = Vec::with_capacity(max_steps);
+    let mut m_r = vec![0.0; n];
+    for j in 0..max_steps {
+        r.copy_from_slice(&mq[j]);
+        solve_stiffness(&mut r);
+        let a = dot(&mq[j], &r);
+        axpy(-a, &q[j], &mut r);
+        if j > 0 {
+            axpy(-beta[j - 1], &q[j - 1], &mut r);
+        }
+        for _ in 0..2 {
+            for i in 0..=j {
+                let c = dot(&mq[i], &r);
+                axpy(-c, &q[i], &mut r);
+            }
+        }
+        mass.mul_vec(&r, &mut m_r);
+        let b = dot(&r, &m_r).max(0.0).sqrt();
+        if !(a.is_finite() && b.is_finite()) {
+            return Err(NumericalError::NoConvergence {
+                what: "Lanczos".into(),
+                detail: format!("step {j}: alpha = {a}, beta = {b}"),
+            });
+        }
+        alpha.push(a);
+        beta.push(b);
+        let m = j + 1;
+        // an invariant subspace (b ~ 0) or the whole space: every Ritz pair is exact
+        let exhausted = m == n || b <= f64::EPSILON * a.abs();
+        let check =
+            m >= count && (exhausted || m % CONVERGENCE_CHECK_INTERVAL == 0 || m == max_steps);
+        if check {
+            let (theta, s) = tridiagonal_eigen(&alpha, &beta[..m - 1])?;
+            let converged = (0..count.min(m)).all(|i| {
+                theta[i] > 0.0 && (b * s[(m - 1, i)]).abs() <= LANCZOS_RESIDUAL_TOLERANCE * theta[i]
+            });
+            if exhausted && m < count {
+                return Err(NumericalError::NoConvergence {
+                    what: "Lanczos".into(),
+                    detail: format!(
+                        "the Krylov space closed after {m} steps, fewer than the {count} modes \
+                         wanted"
+                    ),
+                });
+            }
+            if converged || exhausted {
+                return ritz_pairs(&q[..m], &theta, &s, count);
+            }
+        }
+        if m < max_steps {
+            q.push(r.iter().map(|v| v / b).collect());
+            mq.push(m_r.iter().map(|v| v / b).collect());
+        }
+    }
+    Err(NumericalError::NoConvergence {
+        what: "Lanczos".into(),
+        detail: format!(
+            "the lowest {count} modes did not reach a relative residual of \
+             {LANCZOS_RESIDUAL_TOLERANCE} in {max_steps} steps"
+        ),
+    })
+}
+
+fn ritz_pairs(
+    q: &[Vec<f64>],
+    theta: &[f64],
+    s: &Mat<f64>,
+    count: usize,
+) -> Result<ModalBasis, NumericalError> {
+    let n = q[0].len();
+    let mut angular_frequency = Vec::with_capacity(count);
+    let mut shapes = Vec::with_capacity(count);
+    for (k, &mu) in theta.iter().enumerate().take(count) {
+        if !(mu > 0.0 && mu.is_finite()) {
+            return Err(NumericalError::NotPositiveDefinite {
+                matrix: "mass M (Lanczos Ritz value)".into(),
+                index: k,
+            });
+        }
+        let mut x = vec![0.0; n];
+        for (i, qi) in q.iter().enumerate() {
+            axpy(s[(i, k)], qi, &mut x);
+        }
+        angular_frequency.push(1.0 / mu.sqrt());
+        shapes.push(x);
+    }
+    Ok(ModalBasis {
+        angular_frequency,
+        shapes,
+    })
+}

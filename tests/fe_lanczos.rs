@@ -171,3 +171,50 @@ fn the_modal_transient_at_the_cap_agrees_with_a_coarser_mesh() {
         "worst {worst} vs peak {peak}"
     );
 }
+
+fn fe_warnings(elements: usize, solver: &str) -> Vec<String> {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_boomdyn"))
+        .args([
+            "run",
+            "--method",
+            "fe",
+            "--format",
+            "json",
+            "--duration",
+            "0.05",
+        ])
+        .args(["--dt", "0.001", "--solver", solver, "--elements"])
+        .arg(elements.to_string())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    v["fe"]["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w.as_str().unwrap().to_string())
+        .collect()
+}
+
+#[test]
+fn a_full_fe_run_above_the_accurate_mesh_warns_and_the_modal_path_does_not() {
+    use boomdyn::fe::guards::FULL_FE_ACCURATE_ELEMENTS;
+    let rounding = |w: &Vec<String>| w.iter().any(|s| s.contains("rounding"));
+    assert!(!rounding(&fe_warnings(
+        FULL_FE_ACCURATE_ELEMENTS,
+        "newmark"
+    )));
+    assert!(rounding(&fe_warnings(
+        FULL_FE_ACCURATE_ELEMENTS + 1,
+        "newmark"
+    )));
+    assert!(!rounding(&fe_warnings(
+        2 * FULL_FE_ACCURATE_ELEMENTS,
+        "modal"
+    )));
+}

@@ -2,7 +2,8 @@
 //! period is poorly resolved. Newmark average acceleration keeps its amplitude but lengthens
 //! its period (relative error about `(w dt)^2 / 12`); HHT-alpha damps it numerically. The
 //! adaptive solver picks its own steps and the modal recursion is exact per mode: neither needs
-//! the guard.
+//! the guard. A second guard warns when a solver that steps all DOFs runs on a mesh so fine
+//! that rounding in its stiffness products shows in the tip ([`rounding_warning`]).
 
 use super::simulate::Solver;
 
@@ -51,4 +52,25 @@ pub fn step_warnings(
         }
     }
     out
+}
+
+/// Largest mesh on which the solvers that step all DOFs (Newmark, HHT, diffsol) keep the
+/// tip's rounding error below 1e-6 of its peak. They apply the assembled `K`, whose product
+/// with a smooth displacement cancels by about `(L / h)^4`: measured on the peers' pulse
+/// (Newmark, dt = 1 ms, 5 s, tip against a 400-element run), 3.9e-7 of the peak at 1000
+/// elements, 4.6e-5 at 2000, 9.3e-4 at 4000, 8.1e-2 at 10 000. The modal path, which
+/// never applies `K` (its modes come from statics, see `fe::linalg`), agrees between 400 and
+/// 10 000 elements to 3e-12.
+pub const FULL_FE_ACCURATE_ELEMENTS: usize = 1000;
+
+/// A warning when `solver` steps all DOFs of a mesh finer than [`FULL_FE_ACCURATE_ELEMENTS`].
+pub fn rounding_warning(elements: usize, solver: Solver) -> Option<String> {
+    (elements > FULL_FE_ACCURATE_ELEMENTS && !matches!(solver, Solver::Modal)).then(|| {
+        format!(
+            "{elements} elements: rounding in the stiffness products grows like (L/h)^4 and \
+             the transient may be wrong above {FULL_FE_ACCURATE_ELEMENTS} elements (8 % of \
+             the peak tip at 10000 elements with Newmark); use --solver modal, which is \
+             accurate at any mesh, or fewer elements"
+        )
+    })
 }

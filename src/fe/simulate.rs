@@ -15,7 +15,7 @@ use super::boom::{DampedBoom, ModeDamping};
 use super::coupled::coupled_system;
 use super::damping::{DampingModel, Rayleigh};
 use super::element::MassKind;
-use super::guards::{step_warnings, MIN_STEPS_PER_PERIOD};
+use super::guards::{rounding_warning, step_warnings, MIN_STEPS_PER_PERIOD};
 use super::mesh::BeamMesh;
 use super::modal_stepper::{integrate_modal, retained_modes};
 use super::newmark::{integrate, NewmarkParameters, DEFAULT_HHT_ALPHA};
@@ -297,7 +297,10 @@ pub fn simulate(
         dofs,
         rayleigh: boom.rayleigh,
         modes: boom.mode_damping(modes_that_matter.max(REPORTED_MODES)),
-        warnings: step_warnings(&frequencies, dt, modes_that_matter, request.solver),
+        warnings: step_warnings(&frequencies, dt, modes_that_matter, request.solver)
+            .into_iter()
+            .chain(rounding_warning(request.elements, request.solver))
+            .collect(),
     };
     Ok(FeResponse {
         time: closed_form.time.clone(),

@@ -36,7 +36,9 @@ pub const LANCZOS_RESIDUAL_TOLERANCE: f64 = 1e-11;
 /// Lanczos steps allowed beyond the wanted count before giving up.
 pub const LANCZOS_EXTRA_STEPS: usize = 100;
 
-/// How often (in steps) the small eigenproblem is solved to test convergence.
+/// How often (in steps, at least) the small eigenproblem is solved to test convergence;
+/// the interval grows with the Krylov dimension `m` as `m / 8`, keeping the checks' `O(m^3)`
+/// below the reorthogonalisation's `O(m^2 n)`.
 const CONVERGENCE_CHECK_INTERVAL: usize = 4;
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -144,7 +146,7 @@ pub fn lowest_modes(
         // an invariant subspace (b ~ 0) or the whole space: every Ritz pair is exact
         let exhausted = m == n || b <= f64::EPSILON * a.abs();
         let check =
-            m >= count && (exhausted || m % CONVERGENCE_CHECK_INTERVAL == 0 || m == max_steps);
+            m >= count && (exhausted || m % CONVERGENCE_CHECK_INTERVAL.max(m / 8) == 0 || m == max_steps);
         if check {
             let (theta, s) = tridiagonal_eigen(&alpha, &beta[..m - 1])?;
             let converged = (0..count.min(m)).all(|i| {

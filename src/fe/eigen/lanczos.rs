@@ -145,8 +145,8 @@ pub fn lowest_modes(
         let m = j + 1;
         // an invariant subspace (b ~ 0) or the whole space: every Ritz pair is exact
         let exhausted = m == n || b <= f64::EPSILON * a.abs();
-        let check =
-            m >= count && (exhausted || m % CONVERGENCE_CHECK_INTERVAL.max(m / 8) == 0 || m == max_steps);
+        let check = m >= count
+            && (exhausted || m % CONVERGENCE_CHECK_INTERVAL.max(m / 8) == 0 || m == max_steps);
         if check {
             let (theta, s) = tridiagonal_eigen(&alpha, &beta[..m - 1])?;
             let converged = (0..count.min(m)).all(|i| {
@@ -206,4 +206,56 @@ fn ritz_pairs(
         angular_frequency,
         shapes,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Rounding of a Lanczos run of order ~30 on a well-conditioned pencil.
+    const EIGEN_TOLERANCE: f64 = 1e-10;
+
+    /// `K = diag(k_i)`, `M` tridiagonal (SPD): the oracle is the dense solver.
+    fn pencil(n: usize) -> (Vec<f64>, SymmetricProfile) {
+        let k: Vec<f64> = (0..n).map(|i| 1.0 + (i * i) as f64).collect();
+        let mut m = SymmetricProfile::banded(n, 1);
+        for i in 0..n {
+            m.add(i, i, 4.0);
+            if i > 0 {
+                m.add(i, i - 1, 1.0);
+            }
+        }
+        (k, m)
+    }
+
+    #[test]
+    fn lowest_modes_match_the_dense_solver_and_are_mass_orthonormal() {
+        for (n, count) in [(30, 4), (12, 12)] {
+            let (k, m) = pencil(n);
+            let solve = |b: &mut [f64]| b.iter_mut().zip(&k).for_each(|(x, d)| *x /= d);
+            let got = lowest_modes(&solve, &m, count).unwrap();
+            let mut dense_k = SymmetricProfile::banded(n, 0);
+            k.iter()
+                .enumerate()
+                .for_each(|(i, d)| dense_k.add(i, i, *d));
+            let want = crate::fe::modal::solve_modes(&dense_k, &m).unwrap();
+            let mut mx = vec![0.0; n];
+            for i in 0..count {
+                let (a, b) = (got.angular_frequency[i], want.angular_frequency[i]);
+                assert!(
+                    (a - b).abs() <= EIGEN_TOLERANCE * b,
+                    "n {n}, mode {i}: {a} vs {b}"
+                );
+                m.mul_vec(&got.shapes[i], &mut mx);
+                for j in 0..count {
+                    let g = dot(&got.shapes[j], &mx);
+                    let want = if i == j { 1.0 } else { 0.0 };
+                    assert!(
+                        (g - want).abs() <= EIGEN_TOLERANCE,
+                        "n {n}: x_{j}^T M x_{i} = {g}"
+                    );
+                }
+            }
+        }
+    }
 }

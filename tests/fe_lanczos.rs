@@ -218,3 +218,71 @@ fn a_full_fe_run_above_the_accurate_mesh_warns_and_the_modal_path_does_not() {
         "modal"
     )));
 }
+
+/// The diagnosis of issue 11 item 6, printed (run with `--ignored --nocapture`): Lanczos
+/// with `K^-1` from the factorised `K` against `K^-1` by statics, relative errors of modes
+/// 1-3 before (Ritz value) and after the Rayleigh quotient, and the two solves' static
+/// deflections under a smooth load (`M` times a parabola).
+#[test]
+#[ignore = "diagnostic table, asserts nothing"]
+fn diagnose_the_factorised_stiffness_against_statics() {
+    use boomdyn::fe::eigen::lanczos::lowest_modes;
+    use boomdyn::fe::linalg::cantilever_flexibility::CantileverFlexibility;
+    let c = UniformCantilever::type_a();
+    let exact: Vec<f64> = (1..=3).map(|i| c.angular_frequency(i)).collect();
+    for elements in [40usize, 400, 1000, 4000, 10_000, 20_000] {
+        let beam = c.mesh(elements).assemble();
+        let n = beam.mass.order();
+        let chol = beam.stiffness.cholesky("K").unwrap();
+        let flex = CantileverFlexibility::new(&beam.mesh);
+        type Solve<'a> = &'a dyn Fn(&mut [f64]);
+        let solves: [(&str, Solve); 2] = [
+            ("factorised K", &|b: &mut [f64]| chol.solve_in_place(b)),
+            ("statics", &|b: &mut [f64]| flex.solve_in_place(b)),
+        ];
+        for (name, solve) in solves {
+            let basis = lowest_modes(solve, &beam.mass, 10).unwrap();
+            let mut m_phi = vec![0.0; n];
+            let line: Vec<String> = (0..3)
+                .map(|i| {
+                    let phi = &basis.shapes[i];
+                    beam.mass.mul_vec(phi, &mut m_phi);
+                    let mm: f64 = phi.iter().zip(&m_phi).map(|(a, b)| a * b).sum();
+                    let rq = (2.0 * beam.mesh.strain_energy(phi) / mm).sqrt();
+                    let raw = basis.angular_frequency[i];
+                    format!(
+                        "mode {}: {:+.2e} -> {:+.2e}",
+                        i + 1,
+                        (raw - exact[i]) / exact[i],
+                        (rq - exact[i]) / exact[i]
+                    )
+                })
+                .collect();
+            println!("{elements:6} el., {name:12}: {}", line.join(", "));
+        }
+        let x: Vec<f64> = (0..n)
+            .map(|i| {
+                if i % 2 == 0 {
+                    ((i / 2 + 1) as f64 / elements as f64).powi(2)
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let mut u_chol = vec![0.0; n];
+        beam.mass.mul_vec(&x, &mut u_chol);
+        let mut u_flex = u_chol.clone();
+        chol.solve_in_place(&mut u_chol);
+        flex.solve_in_place(&mut u_flex);
+        let tip = u_flex[beam.mesh.tip_dof()].abs();
+        let worst = u_chol
+            .iter()
+            .zip(&u_flex)
+            .step_by(2)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        println!(
+            "{elements:6} el., static deflection: max |w_K - w_statics| = {:.2e} of the tip",
+            worst / tip
+        );
+    }
+}

@@ -18,7 +18,7 @@ use super::adaptive::{integrate_adaptive, AdaptiveDrive};
 use super::boom::{DampedBoom, ModeDamping};
 use super::coupled::coupled_system;
 use super::damping::Rayleigh;
-use super::guards::step_warnings;
+use super::guards::{rounding_warning, step_warnings, MIN_STEPS_PER_PERIOD};
 use super::mesh::BeamMesh;
 use super::modal_stepper::{integrate_modal, retained_modes};
 use super::newmark::{integrate, NewmarkParameters};
@@ -84,7 +84,16 @@ pub fn simulate(
         section: model.boom.section,
         mass_kind: request.mass_kind,
     };
-    let boom = DampedBoom::new(mesh, request.damping, model.boom.damping_ratio)?;
+    // the modes the report, the step guard and the modal path read: the first
+    // max(modes_that_matter, REPORTED_MODES), and every one the step resolves
+    let resolved_band = 2.0 * std::f64::consts::PI / (MIN_STEPS_PER_PERIOD * dt);
+    let boom = DampedBoom::with_modes(
+        mesh,
+        request.damping,
+        model.boom.damping_ratio,
+        modes_that_matter.max(REPORTED_MODES),
+        resolved_band,
+    )?;
     let parameters = CascadeParameters::from_model(model, 1)?;
     let integrator = match request.solver {
         Solver::Newmark => Integrator::Newmark(NewmarkParameters::average_acceleration()),
@@ -116,7 +125,10 @@ pub fn simulate(
         dofs: run.dofs,
         rayleigh: boom.rayleigh,
         modes: boom.mode_damping(modes_that_matter.max(REPORTED_MODES)),
-        warnings: step_warnings(&frequencies, dt, modes_that_matter, request.solver),
+        warnings: step_warnings(&frequencies, dt, modes_that_matter, request.solver)
+            .into_iter()
+            .chain(rounding_warning(request.elements, request.solver))
+            .collect(),
     };
     Ok(FeResponse {
         time: closed_form.time.clone(),

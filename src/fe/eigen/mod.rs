@@ -1,9 +1,9 @@
-//! Eigensolvers for the generalised symmetric problem `K phi = w^2 M phi`: [`dense`] (every
-//! mode, O(n^3), the oracle) and [`subspace`] (the lowest modes by subspace iteration, linear
-//! in the mesh). Both return a mass-normalised [`ModalBasis`].
+//! Eigensolvers for the generalised symmetric problem `K phi = w^2 M phi`: [`lanczos`]
+//! (shift-invert Lanczos for the lowest modes of any mesh, linear in the mesh) and [`dense`]
+//! (every mode, O(n^3), the oracle and modal damping's solver). Both return a mass-normalised
+//! [`ModalBasis`].
 
 pub mod dense;
-pub mod subspace;
+pub mod lanczos;
 
 pub use dense::{solve_modes, ModalBasis};
-pub use subspace::{lowest_modes, MAX_SUBSPACE_ITERATIONS, SUBSPACE_TOLERANCE};

@@ -1,10 +1,13 @@
 //! Sparse symmetric linear algebra for the FE matrices: [`profile`] (skyline storage and its
-//! Cholesky factor `A = L L^T`) and [`banded`] (constant-band `L D L^T` and the bordered band
-//! of the coupled system, the kernels of the Newmark step). A failed factorisation is a
+//! Cholesky factor `A = L L^T`), [`banded`] (constant-band `L D L^T` and the bordered band
+//! of the coupled system, the kernels of the Newmark step) and [`cantilever_flexibility`]
+//! (the clamped cantilever's `K^-1` by statics, exact at the nodes and free of the
+//! `eps (L/h)^4` loss of a factorised `K`). A failed factorisation is a
 //! [`crate::NumericalError::NotPositiveDefinite`] carrying the matrix and the failing pivot
 //! index.
 
 pub mod banded;
+pub mod cantilever_flexibility;
 pub mod profile;
 
 pub use banded::{BandVector, BandedBordered, BandedLdl};

@@ -7,6 +7,7 @@ mod coupled;
 mod diffsol;
 mod element;
 mod hht;
+mod lanczos;
 mod large_mesh;
 mod modal_superposition;
 mod newmark_energy;

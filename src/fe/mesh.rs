@@ -151,8 +151,12 @@ impl ClampedBeam {
     /// h)^4` of a smooth deflection, 20 % at 10 000 elements).
     pub fn static_deflection(&self, f: &[f64]) -> Result<Vec<f64>, crate::NumericalError> {
         let mut u = f.to_vec();
-        super::linalg::cantilever_flexibility::CantileverFlexibility::new(&self.mesh)
-            .solve_in_place(&mut u);
+        super::linalg::cantilever_flexibility::CantileverFlexibility::new(
+            self.mesh.elements,
+            self.mesh.element_length(),
+            self.mesh.section.bending_stiffness(),
+        )
+        .solve_in_place(&mut u);
         if u.iter().all(|v| v.is_finite()) {
             Ok(u)
         } else {

@@ -67,7 +67,11 @@ pub fn beam_modes(beam: &ClampedBeam) -> Result<BeamModes, NumericalError> {
 /// and with participation factors exactly as [`beam_modes`] (the dense oracle).
 pub fn beam_modes_lowest(beam: &ClampedBeam, count: usize) -> Result<BeamModes, NumericalError> {
     let count = count.min(beam.mass.order());
-    let flexibility = CantileverFlexibility::new(&beam.mesh);
+    let flexibility = CantileverFlexibility::new(
+        beam.mesh.elements,
+        beam.mesh.element_length(),
+        beam.mesh.section.bending_stiffness(),
+    );
     let solve = |b: &mut [f64]| flexibility.solve_in_place(b);
     Ok(finish_beam_modes(
         beam,

@@ -24,8 +24,8 @@
 
 use faer::{Mat, Side};
 
-use crate::error::NumericalError;
 use super::dense::ModalBasis;
+use crate::error::NumericalError;
 use crate::fe::linalg::SymmetricProfile;
 
 /// Relative M-norm residual `|beta s_m| / theta` below which a Ritz pair is converged. The

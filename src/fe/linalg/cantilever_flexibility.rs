@@ -23,8 +23,6 @@
 //! elements) loses about `eps (L / h)^3` of a low mode's shape to rounding noise, which the
 //! Rayleigh quotient's curvatures then amplify (issue 11, item 6).
 
-use crate::fe::mesh::BeamMesh;
-
 /// The flexibility solve of a clamped uniform cantilever mesh (see the module doc).
 #[derive(Debug, Clone, Copy)]
 pub struct CantileverFlexibility {
@@ -34,13 +32,14 @@ pub struct CantileverFlexibility {
 }
 
 impl CantileverFlexibility {
-    /// For the mesh's `K` (the mass kind does not enter).
-    pub fn new(mesh: &BeamMesh) -> Self {
-        assert!(mesh.elements >= 1, "a mesh needs at least one element");
+    /// For the `K` of a uniform clamped mesh of `elements` elements of length
+    /// `element_length` (m) and bending stiffness `bending_stiffness` (E I, N m^2).
+    pub fn new(elements: usize, element_length: f64, bending_stiffness: f64) -> Self {
+        assert!(elements >= 1, "a mesh needs at least one element");
         Self {
-            elements: mesh.elements,
-            element_length: mesh.element_length(),
-            inverse_bending_stiffness: 1.0 / mesh.section.bending_stiffness(),
+            elements,
+            element_length,
+            inverse_bending_stiffness: 1.0 / bending_stiffness,
         }
     }
 
@@ -74,66 +73,5 @@ impl CantileverFlexibility {
             f[2 * e] = w;
             f[2 * e + 1] = theta;
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::fe::element::MassKind;
-    use crate::model::BeamSection;
-
-    /// Rounding of a product and a solve of order ~50 with entries of mixed scale.
-    const RESIDUAL_TOLERANCE: f64 = 1e-11;
-    /// Ten running sums of positive terms: a few ulps.
-    const STATICS_TOLERANCE: f64 = 1e-14;
-
-    fn mesh(elements: usize) -> BeamMesh {
-        BeamMesh {
-            length: 5.0,
-            elements,
-            section: BeamSection {
-                youngs_modulus: 6.9e10,
-                density: 2700.0,
-                area: 1.61e-3,
-                second_moment_of_area: 0.887e-7,
-            },
-            mass_kind: MassKind::Consistent,
-        }
-    }
-
-    #[test]
-    fn the_solve_inverts_the_assembled_stiffness() {
-        for elements in [1, 2, 7, 25] {
-            let mesh = mesh(elements);
-            let beam = mesh.assemble();
-            let flex = CantileverFlexibility::new(&mesh);
-            let n = mesh.dofs();
-            // an arbitrary load (forces and couples of mixed sign)
-            let f: Vec<f64> = (0..n)
-                .map(|i| (0.9 * i as f64).sin() + if i % 2 == 1 { 0.3 } else { -0.1 })
-                .collect();
-            let mut u = f.clone();
-            flex.solve_in_place(&mut u);
-            let mut ku = vec![0.0; n];
-            beam.stiffness.mul_vec(&u, &mut ku);
-            let scale = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            for (a, b) in ku.iter().zip(&f) {
-                assert!(
-                    (a - b).abs() <= RESIDUAL_TOLERANCE * scale,
-                    "{elements} elements: K u = {a} vs f = {b}"
-                );
-            }
-        }
-    }
-
-    #[test]
-    fn a_tip_force_gives_p_l_cubed_over_3_e_i() {
-        let mesh = mesh(10);
-        let mut f = vec![0.0; mesh.dofs()];
-        f[mesh.tip_dof()] = 100.0;
-        CantileverFlexibility::new(&mesh).solve_in_place(&mut f);
-        let want = 100.0 * 5.0f64.powi(3) / (3.0 * mesh.section.bending_stiffness());
-        assert!((f[mesh.tip_dof()] - want).abs() <= STATICS_TOLERANCE * want);
     }
 }

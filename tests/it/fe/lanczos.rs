@@ -234,7 +234,11 @@ fn diagnose_the_factorised_stiffness_against_statics() {
         let beam = c.mesh(elements).assemble();
         let n = beam.mass.order();
         let chol = beam.stiffness.cholesky("K").unwrap();
-        let flex = CantileverFlexibility::new(&beam.mesh);
+        let flex = CantileverFlexibility::new(
+            beam.mesh.elements,
+            beam.mesh.element_length(),
+            beam.mesh.section.bending_stiffness(),
+        );
         type Solve<'a> = &'a dyn Fn(&mut [f64]);
         let solves: [(&str, Solve); 2] = [
             ("factorised K", &|b: &mut [f64]| chol.solve_in_place(b)),

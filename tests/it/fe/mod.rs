@@ -2,6 +2,7 @@
 
 mod banded_kernels;
 mod base_motion;
+mod cantilever_flexibility;
 mod convergence;
 mod coupled;
 mod diffsol;

@@ -39,6 +39,8 @@ pub enum Command {
     Modes(ModesArgs),
     /// Drive the rigid-body (rapier) sprayer over the obstacle and report the axle forces.
     Obstacle(ObstacleArgs),
+    /// The spray deposit on the ground from the nozzles' height histories: dose map, CV.
+    Deposit(DepositArgs),
 }
 
 /// What drives `boomdyn run` when no record is given.
@@ -489,5 +491,146 @@ impl ObstacleArgs {
         }
         c.validate()?;
         Ok(c)
+    }
+}
+
+/// `boomdyn deposit`.
+#[derive(Debug, Args)]
+pub struct DepositArgs {
+    /// Folder written by `boomdyn drive --out DIR` (reads nozzles.csv and summary.json's
+    /// speed_m_s). Without it the nozzle heights come from `run`'s closed-form boom (one boom's
+    /// deflected shape mirrored, no roll) on --model at --speed; running `drive` in-process
+    /// with its options comes with the drive merge.
+    #[arg(long, value_name = "DIR")]
+    pub from: Option<PathBuf>,
+    /// Model file for the closed-form source; default: the embedded SWAN3WP-500, type A.
+    #[arg(long, value_name = "FILE", conflicts_with = "from")]
+    pub model: Option<PathBuf>,
+    /// Forward speed of the closed-form source, km/h; default: the model's.
+    #[arg(
+        long,
+        value_name = "KMH",
+        allow_hyphen_values = true,
+        conflicts_with = "from"
+    )]
+    pub speed: Option<f64>,
+    /// Duration of the closed-form source, s; default: the model's (5).
+    #[arg(
+        long,
+        value_name = "S",
+        allow_hyphen_values = true,
+        conflicts_with = "from"
+    )]
+    pub duration: Option<f64>,
+    /// Distance between nozzles, m.
+    #[arg(
+        long,
+        value_name = "M",
+        default_value_t = 0.5,
+        allow_hyphen_values = true
+    )]
+    pub nozzle_spacing: f64,
+    /// Nozzle height above the ground at rest (static equilibrium), m.
+    #[arg(
+        long,
+        value_name = "M",
+        default_value_t = 0.5,
+        allow_hyphen_values = true
+    )]
+    pub height: f64,
+    /// Flat-fan angle, degrees, in (0, 180).
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value_t = 110.0,
+        allow_hyphen_values = true
+    )]
+    pub fan_angle: f64,
+    /// Lateral pattern: triangular, elliptic, or a CSV file `u_over_h,weight` (normalised on
+    /// load; it sets its own footprint, --fan-angle is then not used).
+    #[arg(
+        long,
+        value_name = "triangular|elliptic|FILE",
+        default_value = "triangular"
+    )]
+    pub pattern: String,
+    /// Flow of one nozzle, L/min.
+    #[arg(
+        long,
+        value_name = "L_PER_MIN",
+        default_value_t = 1.2,
+        allow_hyphen_values = true
+    )]
+    pub flow: f64,
+    /// Grid cell, m (rows along the track; across, the spacing over a whole number of cells).
+    #[arg(
+        long,
+        value_name = "M",
+        default_value_t = 0.01,
+        allow_hyphen_values = true
+    )]
+    pub grid: f64,
+    /// Folder for deposit.csv, field.svg, field.png, cv_profile.svg, summary.json.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Summary format on stdout.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+impl DepositArgs {
+    /// The validated deposit request; settings errors name the option.
+    pub fn request(&self) -> Result<boomdyn::commands::deposit::DepositRequest, Error> {
+        use boomdyn::commands::deposit::{DepositRequest, MotionSource};
+        use boomdyn::deposit::{DepositSettings, MeasuredPattern, PatternChoice};
+        let pattern = match self.pattern.as_str() {
+            "triangular" => PatternChoice::Triangular,
+            "elliptic" => PatternChoice::Elliptic,
+            file => PatternChoice::Measured(MeasuredPattern::read_csv(std::path::Path::new(file))?),
+        };
+        let settings = DepositSettings {
+            nozzle_spacing_m: self.nozzle_spacing,
+            rest_height_m: self.height,
+            fan_angle_deg: self.fan_angle,
+            pattern,
+            flow_l_per_min: self.flow,
+            grid_m: self.grid,
+        };
+        settings.validate().map_err(|e| match e {
+            InputError::Invalid {
+                field, value, rule, ..
+            } => {
+                let flag = match field.as_str() {
+                    "nozzle_spacing_m" => "--nozzle-spacing",
+                    "rest_height_m" => "--height",
+                    "fan_angle_deg" => "--fan-angle",
+                    "flow_l_per_min" => "--flow",
+                    "grid_m" => "--grid",
+                    other => other,
+                };
+                InputError::Invalid {
+                    source_name: "command line".into(),
+                    field: flag.into(),
+                    value,
+                    rule,
+                }
+            }
+            other => other,
+        })?;
+        let source = match &self.from {
+            Some(dir) => MotionSource::DriveFolder(dir.clone()),
+            None => {
+                let model = boomdyn::model::load_model(self.model.as_deref())?;
+                let mut s = boomdyn::deposit::one_d::ClosedFormSource::defaults(&model);
+                if let Some(v) = self.speed {
+                    s.speed_m_s = v * KMH_TO_M_PER_S;
+                }
+                if let Some(d) = self.duration {
+                    s.duration_s = d;
+                }
+                MotionSource::ClosedForm(Box::new(model), s)
+            }
+        };
+        Ok(DepositRequest { source, settings })
     }
 }

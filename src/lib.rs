@@ -27,6 +27,8 @@
 
 pub mod chassis;
 pub mod closed_form;
+pub mod commands;
+pub mod deposit;
 pub mod error;
 pub mod excitation;
 pub mod fe;

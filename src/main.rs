@@ -9,7 +9,7 @@ use clap::Parser;
 
 use boomdyn::Error;
 use cli::{
-    Cli, Command, CompareArgs, ExcitationKind, Format, IdentifyDampingArgs, ModesArgs,
+    Cli, Command, CompareArgs, DepositArgs, ExcitationKind, Format, IdentifyDampingArgs, ModesArgs,
     ObstacleArgs, RunArgs, SweepArgs, ValidateArgs,
 };
 
@@ -23,6 +23,7 @@ fn main() -> ExitCode {
         Command::IdentifyDamping(args) => identify_damping(args),
         Command::Modes(args) => modes(args),
         Command::Obstacle(args) => obstacle(args),
+        Command::Deposit(args) => deposit(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -232,6 +233,28 @@ fn obstacle(args: &ObstacleArgs) -> Result<(), Error> {
         Format::Text => print!(
             "{}",
             boomdyn::chassis::format_crossing_text(&crossing.summary)
+        ),
+    }
+    Ok(())
+}
+
+fn deposit(args: &DepositArgs) -> Result<(), Error> {
+    let outcome = boomdyn::commands::deposit::run_deposit(&args.request()?)?;
+    for w in &outcome.summary.warnings {
+        eprintln!("warning: {w}");
+    }
+    if let Some(dir) = &args.out {
+        let files = boomdyn::output::deposit::deposit_files(&outcome.deposit, &outcome.summary)?;
+        boomdyn::output::deposit::write_folder(dir, &files)?;
+    }
+    match args.format {
+        Format::Json => println!(
+            "{}",
+            serde_json::to_string_pretty(&outcome.summary).expect("summary serialises")
+        ),
+        Format::Text => print!(
+            "{}",
+            boomdyn::commands::deposit::format_deposit_text(&outcome.summary)
         ),
     }
     Ok(())

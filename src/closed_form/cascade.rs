@@ -81,6 +81,18 @@ pub struct CascadeResponse {
     pub tip_abs: Vec<f64>,
 }
 
+/// The root displacement and the modal coordinates, sampled at `t = k dt`: the boom's whole
+/// deflected shape is `y2(t) + sum_i X_i(s) q_i(t)` at distance `s` from the root (eq. 9-48).
+#[derive(Debug, Clone)]
+pub struct ModalResponse {
+    /// Time, s.
+    pub time: Vec<f64>,
+    /// Boom root displacement y2, m.
+    pub y2: Vec<f64>,
+    /// Modal coordinates `q_i(t)`, m, one history per retained mode (mode order).
+    pub modal: Vec<Vec<f64>>,
+}
+
 /// How a pulse is evaluated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PulseEvaluation {
@@ -231,6 +243,47 @@ impl Cascade {
             tip_abs: col(OUT_TIP_ABS),
             time,
             input,
+        })
+    }
+}
+
+impl Cascade {
+    /// The root displacement and every modal coordinate for an excitation, by the exact
+    /// first-order-hold recursion (a pulse is taken as its record, jumps included), so that a
+    /// caller can evaluate the deflected shape anywhere along the boom.
+    pub fn modal_response(
+        &self,
+        excitation: &Excitation,
+        dt: f64,
+        steps: usize,
+    ) -> Result<ModalResponse, NumericalError> {
+        let (system, first_mode) = match excitation {
+            Excitation::BaseAcceleration(_) => (&self.base_system, 2),
+            _ => (&self.force_system, 4),
+        };
+        let modes = self.parameters.modes.len();
+        let mut outputs = system.clone();
+        outputs.c = DMatrix::zeros(1 + modes, system.states());
+        outputs.c.row_mut(0).copy_from(&system.c.row(OUT_Y2));
+        for i in 0..modes {
+            outputs.c[(1 + i, first_mode + 2 * i)] = 1.0;
+        }
+        // y2 and q_i are states: no feedthrough
+        outputs.d = DVector::zeros(1 + modes);
+        let rows = match excitation {
+            Excitation::Pulse(p) => {
+                outputs.record_response(&p.to_record(steps as f64 * dt), dt, steps)?
+            }
+            Excitation::Force(r) | Excitation::BaseAcceleration(r) => {
+                outputs.record_response(r, dt, steps)?
+            }
+        };
+        Ok(ModalResponse {
+            time: (0..=steps).map(|k| k as f64 * dt).collect(),
+            y2: rows.iter().map(|y| y[0]).collect(),
+            modal: (0..modes)
+                .map(|i| rows.iter().map(|y| y[1 + i]).collect())
+                .collect(),
         })
     }
 }

@@ -10,7 +10,7 @@ pub mod sdof;
 pub mod stepper;
 
 pub use cantilever::{cantilever_modes, cantilever_root, mode_shape, CantileverMode};
-pub use cascade::{Cascade, CascadeParameters, CascadeResponse, PulseEvaluation};
+pub use cascade::{Cascade, CascadeParameters, CascadeResponse, ModalResponse, PulseEvaluation};
 pub use linear_system::LinearSystem;
 pub use sdof::Sdof;
 pub use stepper::CascadeStepper;

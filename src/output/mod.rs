@@ -1,5 +1,6 @@
 //! Output: CSV time series, the JSON summary, and writing them to a folder safely.
 
+pub mod deposit;
 mod metrics_report;
 mod summary;
 mod text;

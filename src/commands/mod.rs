@@ -1,0 +1,3 @@
+//! Commands that join several subsystems (request -> solve -> output).
+
+pub mod deposit;

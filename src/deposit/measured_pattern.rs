@@ -96,7 +96,7 @@ impl MeasuredPattern {
         let area: f64 = (1..s.len())
             .map(|k| 0.5 * (f[k] + f[k - 1]) * (s[k] - s[k - 1]))
             .sum();
-        if !(area > 0.0) {
+        if area.is_nan() || area <= 0.0 {
             return Err(err(1, "the weights enclose no area".into()));
         }
         for w in &mut f {
@@ -181,6 +181,27 @@ mod tests {
                 MeasuredPattern::parse_csv(bad, Path::new("p.csv")).is_err(),
                 "{bad}"
             );
+        }
+    }
+}
+
+#[cfg(test)]
+mod against_triangle {
+    use super::*;
+    use crate::deposit::FanPattern;
+
+    /// A measured triangle is the triangular law: same cumulative to rounding.
+    #[test]
+    fn measured_triangle_is_the_triangular_law() {
+        let a = FanPattern::half_width_of_fan(110.0);
+        let text = format!("u_over_h,weight\n{},0\n0,7\n{a},0\n", -a);
+        let m =
+            FanPattern::Measured(MeasuredPattern::parse_csv(&text, Path::new("t.csv")).unwrap());
+        let t = FanPattern::Triangular { half_width: a };
+        for k in -20..=20 {
+            let s = k as f64 * 0.04;
+            assert!((m.cumulative(s) - t.cumulative(s)).abs() < 1e-15, "{s}");
+            assert!((m.density(s) - t.density(s)).abs() < 1e-14, "{s}");
         }
     }
 }

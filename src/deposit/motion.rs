@@ -59,7 +59,7 @@ impl NozzleMotion {
             );
         }
         for k in 1..t.len() {
-            if !(t[k] > t[k - 1]) || !t[k].is_finite() || !t[0].is_finite() {
+            if !t[0].is_finite() || !t[k].is_finite() || t[k] <= t[k - 1] {
                 return bad(
                     "t",
                     format!("{} after {}", t[k], t[k - 1]),

@@ -254,7 +254,7 @@ fn deposit(args: &DepositArgs) -> Result<(), Error> {
         ),
         Format::Text => print!(
             "{}",
-            boomdyn::commands::deposit::format_deposit_text(&outcome.summary)
+            boomdyn::output::deposit::format_deposit_text(&outcome.summary)
         ),
     }
     Ok(())

@@ -300,13 +300,21 @@ impl Picture {
             let _ = writeln!(
                 s,
                 "<line x1=\"{}\" y1=\"{py}\" x2=\"{}\" y2=\"{py}\" stroke=\"black\" stroke-width=\"{}\"/>\
-                 <text x=\"{}\" y=\"{}\">{label}{}</text>",
+                 <text x=\"{}\" y=\"{}\">{label}</text>{}",
                 BAR_X - if nominal { 6 } else { 0 },
                 BAR_X + BAR_W + 6,
                 if nominal { 2 } else { 1 },
                 BAR_X + BAR_W + 9,
                 py + 4,
-                if nominal { " nominal" } else { "" }
+                if nominal {
+                    format!(
+                        "<text x=\"{}\" y=\"{}\">nominal</text>",
+                        BAR_X + BAR_W + 9,
+                        py + 19
+                    )
+                } else {
+                    String::new()
+                }
             );
         }
         s.push_str("</svg>\n");

@@ -7,11 +7,13 @@ mod font;
 mod heatmap;
 mod profile;
 mod table;
+mod text;
 
 pub use folder::write_folder;
 pub use heatmap::field_pictures;
 pub use profile::cv_profile_svg;
 pub use table::deposit_csv;
+pub use text::format_deposit_text;
 
 use crate::deposit::{Deposit, DepositSummary};
 

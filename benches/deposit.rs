@@ -1,5 +1,5 @@
 //! Deposit map: 25 nozzles, 5 s at 1 kHz of closed-form boom motion (the default model at
-//! 8 km/h, the longest field: 11.1 m), 1 cm grid (about 1111 x 1460 cells); the motion is
+//! 8 km/h, the longest field: 11.1 m), 1 cm grid (1111 x 1354 cells); the motion is
 //! computed once, the bench times `compute_deposit` (grid, treated area, figures).
 
 use criterion::{criterion_group, criterion_main, Criterion};

@@ -31,6 +31,7 @@
 pub mod bounded_read;
 pub mod chassis;
 pub mod closed_form;
+pub mod deposit;
 pub mod error;
 pub mod excitation;
 pub mod fe;

@@ -22,6 +22,7 @@ fn main() -> ExitCode {
         Command::IdentifyDamping(args) => commands::identify_damping::execute(args),
         Command::Modes(args) => commands::modes::execute(args),
         Command::Obstacle(args) => commands::obstacle::execute(args),
+        Command::Deposit(args) => commands::deposit::execute(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

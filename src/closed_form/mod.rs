@@ -11,6 +11,6 @@ pub mod stepper;
 
 pub use crate::lti::LinearSystem;
 pub use cantilever::{cantilever_modes, cantilever_root, mode_shape, CantileverMode};
-pub use cascade::{Cascade, CascadeParameters, CascadeResponse, PulseEvaluation};
+pub use cascade::{Cascade, CascadeParameters, CascadeResponse, ModalResponse, PulseEvaluation};
 pub use sdof::Sdof;
 pub use stepper::CascadeStepper;

@@ -3,6 +3,7 @@
 //! subsystem.
 
 pub mod compare;
+pub mod deposit;
 pub mod identify_damping;
 pub mod modes;
 pub mod obstacle;

@@ -3,6 +3,7 @@
 //! `obstacle`, and writing them to a folder safely (atomically).
 
 mod crossing;
+pub mod deposit;
 mod metrics_report;
 mod modes;
 mod summary;

@@ -5,6 +5,7 @@
 mod chassis;
 mod cli;
 mod closed_form;
+mod deposit;
 mod fe;
 mod hardening;
 mod metrics;

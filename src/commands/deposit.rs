@@ -1,0 +1,29 @@
+//! `boomdyn deposit`: nozzle motion (a `drive` output folder, or the 1-D closed form) -> the
+//! deposit grid and its figures ([`boomdyn::deposit::run_deposit`]) -> `deposit.csv`, the
+//! pictures and `summary.json` ([`boomdyn::output::deposit`]).
+
+use crate::cli::{DepositArgs, Format};
+use boomdyn::Error;
+
+/// Runs the command.
+pub fn execute(args: &DepositArgs) -> Result<(), Error> {
+    let outcome = boomdyn::deposit::run_deposit(&args.request()?)?;
+    for w in &outcome.summary.warnings {
+        eprintln!("warning: {w}");
+    }
+    if let Some(dir) = &args.out {
+        let files = boomdyn::output::deposit::deposit_files(&outcome.deposit, &outcome.summary)?;
+        boomdyn::output::deposit::write_folder(dir, &files)?;
+    }
+    match args.format {
+        Format::Json => println!(
+            "{}",
+            serde_json::to_string_pretty(&outcome.summary).expect("summary serialises")
+        ),
+        Format::Text => print!(
+            "{}",
+            boomdyn::output::deposit::format_deposit_text(&outcome.summary)
+        ),
+    }
+    Ok(())
+}

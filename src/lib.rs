@@ -36,6 +36,7 @@ pub mod output;
 pub mod reference;
 pub mod run;
 pub mod sweep;
+pub mod terrain;
 pub mod validation;
 
 pub use error::{Error, InputError, NumericalError, Result};

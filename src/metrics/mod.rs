@@ -19,6 +19,7 @@ mod period;
 mod resample;
 mod series;
 mod settling;
+mod welch;
 
 pub use abs_difference::max_abs_diff_over_peak;
 pub use agreement::{agreement, Agreement};
@@ -43,3 +44,4 @@ pub use period::{dominant_period, upward_zero_crossings};
 pub use resample::{align_onto_grid, AlignedSeries};
 pub use series::{check_paired, check_series, mean_interval};
 pub use settling::{settling_time, SETTLING_FRACTION};
+pub use welch::{welch_psd, WelchPsd};

@@ -32,6 +32,7 @@ pub mod excitation;
 pub mod fe;
 pub mod metrics;
 pub mod model;
+pub mod multibody;
 pub mod output;
 pub mod reference;
 pub mod run;

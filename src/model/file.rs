@@ -32,6 +32,10 @@ pub struct ModelFile {
     /// Default time grid and number of modes.
     #[serde(default)]
     pub simulation: SimulationFile,
+    /// The flexible multibody model of `boomdyn drive` (beyond the paper; every key optional,
+    /// defaults in [`crate::model::Multibody`]).
+    #[serde(default)]
+    pub multibody: MultibodyFile,
 }
 
 /// `[sprayer]`: body and front axle.
@@ -158,4 +162,41 @@ impl Default for SimulationFile {
             modes: default_modes(),
         }
     }
+}
+
+/// `[multibody]`: what the flexible multibody model (`boomdyn drive`) needs beyond the paper.
+///
+/// Every key is optional; a missing key takes the documented default of
+/// [`crate::model::Multibody`], recorded as an assumption. Heights are measured from the hub
+/// line (the straight line through the front and rear hub centres at static equilibrium) at
+/// the point's own x, so that 0 puts a point at hub height.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MultibodyFile {
+    /// Pitch dynamic index `I_yy / (M_c a_c b_c)` of the chassis body, dimensionless.
+    pub chassis_pitch_dynamic_index: Option<Param>,
+    /// Roll inertia of the chassis body about its centre of mass, kg m^2.
+    pub chassis_roll_inertia_kg_m2: Option<Param>,
+    /// Height of the chassis body's centre of mass above the hub line, m.
+    pub chassis_com_height_above_hubs_m: Option<Param>,
+    /// x of the boom-frame mount (world, x = 0 at the front axle, forward positive), m.
+    pub mount_x_m: Option<Param>,
+    /// Height of the mount above the hub line, m.
+    pub mount_height_above_hubs_m: Option<Param>,
+    /// Boom frame centre of mass ahead of the mount, m.
+    pub frame_com_ahead_of_mount_m: Option<Param>,
+    /// Boom frame centre of mass above the mount, m.
+    pub frame_com_above_mount_m: Option<Param>,
+    /// Boom frame roll inertia about its centre of mass, kg m^2.
+    pub frame_roll_inertia_kg_m2: Option<Param>,
+    /// Boom frame pitch inertia about its centre of mass, kg m^2.
+    pub frame_pitch_inertia_kg_m2: Option<Param>,
+    /// Boom frame yaw inertia about its centre of mass, kg m^2.
+    pub frame_yaw_inertia_kg_m2: Option<Param>,
+    /// Lateral distance of each boom's root from the frame's centre line, m.
+    pub boom_root_offset_m: Option<Param>,
+    /// Roll suspension stiffness between chassis and frame, N m/rad.
+    pub roll_stiffness_n_m_per_rad: Option<Param>,
+    /// Roll suspension damping between chassis and frame, N m s/rad.
+    pub roll_damping_n_m_s_per_rad: Option<Param>,
 }

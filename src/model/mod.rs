@@ -2,10 +2,12 @@
 
 mod file;
 mod load;
+mod multibody;
 mod param;
 mod validated;
 
 pub use file::*;
 pub use load::{load_model, parse_model, DEFAULT_MODEL_TOML, DEFAULT_MODEL_TYPE_B_TOML};
+pub use multibody::Multibody;
 pub use param::Param;
 pub use validated::*;

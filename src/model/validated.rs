@@ -168,6 +168,8 @@ pub struct Model {
     pub chassis: Chassis,
     /// Time grid defaults.
     pub simulation: SimulationDefaults,
+    /// The flexible multibody model's extra geometry and inertia (`[multibody]`).
+    pub multibody: super::multibody::Multibody,
     /// Every value flagged as an assumption.
     pub assumptions: Vec<Assumption>,
 }
@@ -348,6 +350,8 @@ impl Model {
             duration: check_duration(source, "simulation.duration_s", m.duration_s)?,
             modes: check_modes(source, "simulation.modes", m.modes)?,
         };
+        let multibody =
+            super::multibody::Multibody::from_file(&file.multibody, source)?;
         Ok(Model {
             name: file.name.clone(),
             source: source.to_string(),
@@ -359,6 +363,7 @@ impl Model {
             default_speed: dv * KMH_TO_M_PER_S,
             chassis,
             simulation,
+            multibody,
             assumptions: c.assumptions,
         })
     }

@@ -7,3 +7,7 @@
 pub mod layout;
 
 pub use layout::{BodyLayout, BoomsLayout, FrameLayout, Layout, LayoutOptions, WheelLayout};
+pub mod boom;
+pub mod road;
+pub mod world;
+pub mod drive;

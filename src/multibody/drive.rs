@@ -1,0 +1,316 @@
+//! A drive over a road: the multibody world stepped from static equilibrium, sampled every
+//! step, with the summary of issue 13 (tips, roll, wheels, layout) and the nozzle heights of
+//! the drive contract.
+
+use serde::Serialize;
+
+use super::layout::{Layout, LayoutOptions, WHEEL_NAMES};
+use super::road::{BlockRoad, BlockSide, ContactModel, RoadProfile};
+use super::world::{BoomCoupling, DriveWorld, Sample, WorldOptions};
+use crate::error::{Error, InputError};
+use crate::model::Model;
+
+/// Distance from the front axle at t = 0 to the block's leading face, m: the sprayer stands
+/// visibly at rest before the first contact.
+pub const BLOCK_LEADING_EDGE_M: f64 = 0.5;
+
+/// Nozzle spacing along the boom, m (the deposit contract).
+pub const NOZZLE_SPACING_M: f64 = 0.5;
+
+/// Most steps a drive may take (each keeps one sample and one nozzle row in memory).
+pub const MAX_DRIVE_STEPS: usize = 2_000_000;
+
+/// Modes per boom of the modal fast path when none is given.
+pub const DEFAULT_BOOM_MODES: usize = 8;
+
+/// What a drive simulates.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DriveOptions {
+    /// Layout choices (elements, modes, roll lock).
+    pub layout: LayoutOptions,
+    /// Integration and excitation.
+    pub world: WorldOptions,
+    /// Duration, s.
+    pub duration: f64,
+}
+
+impl DriveOptions {
+    /// Issue 13's defaults: 4 km/h, envelope contact, two-way, 40 elements (full FE), dt 1 ms,
+    /// 5 s, roll on its spring.
+    pub fn defaults() -> Self {
+        Self {
+            layout: LayoutOptions::default(),
+            world: WorldOptions {
+                speed: 4.0 * crate::model::KMH_TO_M_PER_S,
+                dt: 1e-3,
+                contact: ContactModel::Envelope,
+                coupling: BoomCoupling::TwoWay,
+                initial_heave_velocity: 0.0,
+                dampers_off: false,
+            },
+            duration: 5.0,
+        }
+    }
+
+    /// Checks the numbers (named by CLI option).
+    pub fn validate(&self) -> Result<(), InputError> {
+        let src = "command line";
+        crate::model::check_dt(src, "--dt", self.world.dt)?;
+        crate::model::check_duration(src, "--duration", self.duration)?;
+        let v = self.world.speed;
+        if !(v.is_finite() && v > 0.0) {
+            return Err(InputError::invalid(
+                src,
+                "--speed",
+                v / crate::model::KMH_TO_M_PER_S,
+                "speed must be a finite number > 0 km/h",
+            ));
+        }
+        if self.duration / self.world.dt > MAX_DRIVE_STEPS as f64 {
+            return Err(InputError::invalid(
+                src,
+                "--duration",
+                self.duration,
+                format!(
+                    "duration / dt must not exceed {} steps",
+                    MAX_DRIVE_STEPS
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The paper's block (model file `[obstacle]`) under `side`, validated against the wheel.
+pub fn block_road(model: &Model, layout: &Layout, side: BlockSide) -> Result<BlockRoad, InputError> {
+    let h = model.obstacle.height;
+    let front = &layout.wheels[0];
+    let clearance = front.hub_m[2];
+    if h >= clearance {
+        return Err(InputError::invalid(
+            &model.source,
+            "obstacle.height_m",
+            h,
+            format!(
+                "the block must be lower than the hub at rest ({clearance:.4} m: wheel radius less \
+                 the static tyre deflection), or the wheel cannot climb it"
+            ),
+        ));
+    }
+    Ok(BlockRoad {
+        leading_edge: BLOCK_LEADING_EDGE_M,
+        length: model.obstacle.length,
+        height: h,
+        side,
+    })
+}
+
+/// Extremes of one series.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Extremes {
+    /// Largest value.
+    pub max: f64,
+    /// Smallest value.
+    pub min: f64,
+    /// Time of the largest, s.
+    pub t_max: f64,
+    /// Time of the smallest, s.
+    pub t_min: f64,
+}
+
+impl Extremes {
+    fn of(t: &[f64], v: impl Iterator<Item = f64>) -> Self {
+        let mut e = Extremes {
+            max: f64::NEG_INFINITY,
+            min: f64::INFINITY,
+            t_max: 0.0,
+            t_min: 0.0,
+        };
+        for (ti, vi) in t.iter().zip(v) {
+            if vi > e.max {
+                e.max = vi;
+                e.t_max = *ti;
+            }
+            if vi < e.min {
+                e.min = vi;
+                e.t_min = *ti;
+            }
+        }
+        e
+    }
+}
+
+/// `tips.left`, `tips.right`.
+#[derive(Debug, Clone, Serialize)]
+pub struct Tips {
+    /// Left tip (absolute).
+    pub left: Extremes,
+    /// Right tip (absolute).
+    pub right: Extremes,
+}
+
+/// `roll`.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct RollRange {
+    /// Largest chassis roll, rad.
+    pub max: f64,
+    /// Smallest chassis roll, rad.
+    pub min: f64,
+}
+
+/// One wheel's summary.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct WheelSummary {
+    /// Static load, N.
+    pub static_load_n: f64,
+    /// Peak tyre force, N.
+    pub peak_force_n: f64,
+    /// Total time without road contact (force zero), s.
+    pub airborne_s: f64,
+    /// First time the force fell to zero, s (`null` if never).
+    pub first_lift_off_s: Option<f64>,
+}
+
+/// `summary.json`.
+#[derive(Debug, Clone, Serialize)]
+pub struct DriveSummary {
+    /// Forward speed, m/s.
+    pub speed_m_s: f64,
+    /// Step, s.
+    pub dt_s: f64,
+    /// Duration, s.
+    pub duration_s: f64,
+    /// Tyre contact (`point` or `envelope`).
+    pub contact: String,
+    /// Boom coupling (`two-way` or `one-way`).
+    pub coupling: String,
+    /// Road description.
+    pub terrain: String,
+    /// Absolute tips.
+    pub tips: Tips,
+    /// Chassis roll.
+    pub roll: RollRange,
+    /// Per wheel, by name.
+    pub wheels: std::collections::BTreeMap<String, WheelSummary>,
+    /// The resolved model.
+    pub layout: Layout,
+    /// Values of the `[multibody]` section that are assumed or defaulted.
+    pub assumptions: Vec<crate::model::Assumption>,
+}
+
+/// The result of a drive.
+#[derive(Debug, Clone)]
+pub struct DriveResult {
+    /// One sample per step, the first at t = 0.
+    pub samples: Vec<Sample>,
+    /// Nozzle positions, m (increasing y).
+    pub nozzle_y: Vec<f64>,
+    /// Nozzle displacements, `nozzles[step][k]`, m.
+    pub nozzles: Vec<Vec<f64>>,
+    /// The summary.
+    pub summary: DriveSummary,
+}
+
+/// Nozzle positions: integer multiples of the spacing with |y| <= root offset + length.
+pub fn nozzle_positions(layout: &Layout) -> Vec<f64> {
+    let reach = layout.booms.root_offset_m + layout.booms.length_m;
+    let n = (reach / NOZZLE_SPACING_M + 1e-9).floor() as i64;
+    (-n..=n).map(|k| k as f64 * NOZZLE_SPACING_M).collect()
+}
+
+/// Runs a drive of `model` over `road` (`terrain` names it in the summary).
+pub fn run_drive(
+    model: &Model,
+    road: Box<dyn RoadProfile>,
+    terrain: &str,
+    options: &DriveOptions,
+    mut progress: impl FnMut(usize, usize),
+) -> Result<DriveResult, Error> {
+    options.validate()?;
+    let layout = Layout::from_model(model, &options.layout)?;
+    run_layout(model, &layout, road, terrain, options, &mut progress)
+}
+
+/// As [`run_drive`] with the layout resolved.
+pub fn run_layout(
+    model: &Model,
+    layout: &Layout,
+    road: Box<dyn RoadProfile>,
+    terrain: &str,
+    options: &DriveOptions,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<DriveResult, Error> {
+    options.validate()?;
+    let mut world = DriveWorld::new(layout, road, &options.world)?;
+    let steps = (options.duration / options.world.dt).round() as usize;
+    let nozzle_y = nozzle_positions(layout);
+    let mut samples = Vec::with_capacity(steps + 1);
+    let mut nozzles = Vec::with_capacity(steps + 1);
+    let nozzle_row = |w: &DriveWorld| nozzle_y.iter().map(|&y| w.axis_displacement(y)).collect();
+    samples.push(world.sample());
+    nozzles.push(nozzle_row(&world));
+    for k in 0..steps {
+        samples.push(world.step()?);
+        nozzles.push(nozzle_row(&world));
+        if k % 256 == 0 {
+            progress(k, steps);
+        }
+    }
+    progress(steps, steps);
+    let t: Vec<f64> = samples.iter().map(|s| s.t).collect();
+    let tips = Tips {
+        left: Extremes::of(&t, samples.iter().map(|s| s.tip_abs[0])),
+        right: Extremes::of(&t, samples.iter().map(|s| s.tip_abs[1])),
+    };
+    let roll = Extremes::of(&t, samples.iter().map(|s| s.roll));
+    let dt = options.world.dt;
+    let wheels = WHEEL_NAMES
+        .iter()
+        .enumerate()
+        .map(|(i, name)| {
+            let f = samples.iter().map(|s| s.wheel_force[i]);
+            let peak = f.clone().fold(f64::NEG_INFINITY, f64::max);
+            let airborne = samples.iter().filter(|s| s.wheel_force[i] <= 0.0).count() as f64 * dt;
+            let first = samples.iter().find(|s| s.wheel_force[i] <= 0.0).map(|s| s.t);
+            (
+                name.to_string(),
+                WheelSummary {
+                    static_load_n: layout.wheels[i].static_load_n,
+                    peak_force_n: peak,
+                    airborne_s: airborne,
+                    first_lift_off_s: first,
+                },
+            )
+        })
+        .collect();
+    let summary = DriveSummary {
+        speed_m_s: options.world.speed,
+        dt_s: dt,
+        duration_s: options.duration,
+        contact: match options.world.contact {
+            ContactModel::Point => "point",
+            ContactModel::Envelope => "envelope",
+        }
+        .into(),
+        coupling: match options.world.coupling {
+            BoomCoupling::TwoWay => "two-way",
+            BoomCoupling::OneWay => "one-way",
+        }
+        .into(),
+        terrain: terrain.into(),
+        tips,
+        roll: RollRange {
+            max: roll.max,
+            min: roll.min,
+        },
+        wheels,
+        layout: layout.clone(),
+        assumptions: model.multibody.assumptions.clone(),
+    };
+    Ok(DriveResult {
+        samples,
+        nozzle_y,
+        nozzles,
+        summary,
+    })
+}

@@ -39,6 +39,9 @@ pub enum Command {
     Modes(ModesArgs),
     /// Drive the rigid-body (rapier) sprayer over the obstacle and report the axle forces.
     Obstacle(ObstacleArgs),
+    /// Flexible multibody sprayer: rapier chassis (heave, pitch, roll) on four tyres, boom
+    /// frame on its suspension, both FE booms two-way coupled.
+    Drive(DriveArgs),
 }
 
 /// What drives `boomdyn run` when no record is given.
@@ -489,5 +492,196 @@ impl ObstacleArgs {
         }
         c.validate()?;
         Ok(c)
+    }
+}
+
+/// `boomdyn drive --terrain`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TerrainKind {
+    /// The model's block (0.1 x 0.1 m), 0.5 m ahead of the front axle at t = 0.
+    Block,
+    /// ISO 8608 random profile (--iso-class, --seed, --correlated).
+    Iso8608,
+    /// CSV profile x_m,left_m,right_m (--terrain-file).
+    File,
+}
+
+/// `boomdyn drive --block-side`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum BlockSideArg {
+    /// Under the left track (y > 0).
+    Left,
+    /// Under the right track.
+    Right,
+    /// Under both tracks.
+    Both,
+}
+
+/// `boomdyn drive --contact`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ContactArg {
+    /// Road height under the hub.
+    Point,
+    /// Rigid tyre circle on the terrain.
+    Envelope,
+}
+
+/// `boomdyn drive --roll-suspension`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum RollArg {
+    /// Frame roll held to the chassis.
+    Locked,
+    /// Roll spring and damper of the model file.
+    Spring,
+}
+
+/// `boomdyn drive --coupling`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DriveCouplingArg {
+    /// Booms act back on the frame.
+    #[value(name = "two-way")]
+    TwoWay,
+    /// Booms driven by the frame's motion only (the paper's assumption).
+    #[value(name = "one-way")]
+    OneWay,
+}
+
+/// `boomdyn drive --solver`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DriveSolverArg {
+    /// Nonlinear flexible multibody model on rapier.
+    Rapier,
+    /// Exact linearisation about static equilibrium.
+    Linear,
+}
+
+/// `boomdyn drive`.
+#[derive(Debug, Args)]
+pub struct DriveArgs {
+    /// Model file (TOML); default: the embedded SWAN3WP-500, type A section.
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// Forward speed, km/h.
+    #[arg(long, value_name = "KMH", default_value_t = 4.0, allow_hyphen_values = true)]
+    pub speed: f64,
+    /// Road.
+    #[arg(long, value_enum, default_value_t = TerrainKind::Block)]
+    pub terrain: TerrainKind,
+    /// Tracks the block lies under.
+    #[arg(long, value_enum, default_value_t = BlockSideArg::Both)]
+    pub block_side: BlockSideArg,
+    /// ISO 8608 class, A..H.
+    #[arg(long, value_name = "C", default_value = "D")]
+    pub iso_class: String,
+    /// Seed of the ISO 8608 profile.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub seed: u64,
+    /// Right track equal to the left (ISO 8608).
+    #[arg(long)]
+    pub correlated: bool,
+    /// CSV road profile x_m,left_m,right_m (m).
+    #[arg(long, value_name = "FILE")]
+    pub terrain_file: Option<PathBuf>,
+    /// Tyre contact.
+    #[arg(long, value_enum, default_value_t = ContactArg::Envelope)]
+    pub contact: ContactArg,
+    /// Frame roll relative to the chassis.
+    #[arg(long, value_enum, default_value_t = RollArg::Spring)]
+    pub roll_suspension: RollArg,
+    /// Boom coupling.
+    #[arg(long, value_enum, default_value_t = DriveCouplingArg::TwoWay)]
+    pub coupling: DriveCouplingArg,
+    /// Solver.
+    #[arg(long, value_enum, default_value_t = DriveSolverArg::Rapier)]
+    pub solver: DriveSolverArg,
+    /// FE elements per boom.
+    #[arg(long, value_name = "N", default_value_t = 40)]
+    pub elements: usize,
+    /// Keep the lowest N clamped modes per boom (fast path); default: full FE.
+    #[arg(long, value_name = "N")]
+    pub boom_modes: Option<usize>,
+    /// Time step, s.
+    #[arg(long, value_name = "S", default_value_t = 1e-3, allow_hyphen_values = true)]
+    pub dt: f64,
+    /// Simulated duration, s.
+    #[arg(long, value_name = "S", default_value_t = 5.0, allow_hyphen_values = true)]
+    pub duration: f64,
+    /// Folder for drive.csv, nozzles.csv and summary.json (created if needed).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Summary format on stdout.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+impl DriveArgs {
+    /// The validated drive options and terrain choice.
+    pub fn request(
+        &self,
+    ) -> Result<
+        (
+            boomdyn::multibody::drive::DriveOptions,
+            boomdyn::multibody::drive::TerrainChoice,
+        ),
+        InputError,
+    > {
+        use boomdyn::multibody::drive::{DriveOptions, TerrainChoice};
+        use boomdyn::multibody::road::{BlockSide, ContactModel};
+        use boomdyn::multibody::world::BoomCoupling;
+        let mut o = DriveOptions::defaults();
+        o.world.speed = self.speed * KMH_TO_M_PER_S;
+        o.world.dt = self.dt;
+        o.duration = self.duration;
+        o.world.contact = match self.contact {
+            ContactArg::Point => ContactModel::Point,
+            ContactArg::Envelope => ContactModel::Envelope,
+        };
+        o.world.coupling = match self.coupling {
+            DriveCouplingArg::TwoWay => BoomCoupling::TwoWay,
+            DriveCouplingArg::OneWay => BoomCoupling::OneWay,
+        };
+        o.layout.elements = self.elements;
+        o.layout.boom_modes = self.boom_modes;
+        o.layout.roll_locked = self.roll_suspension == RollArg::Locked;
+        if self.elements < 1 {
+            return Err(InputError::invalid(
+                "command line",
+                "--elements",
+                self.elements,
+                "must be >= 1",
+            ));
+        }
+        o.validate()?;
+        let terrain = match self.terrain {
+            TerrainKind::Block => TerrainChoice::Block(match self.block_side {
+                BlockSideArg::Left => BlockSide::Left,
+                BlockSideArg::Right => BlockSide::Right,
+                BlockSideArg::Both => BlockSide::Both,
+            }),
+            TerrainKind::Iso8608 => TerrainChoice::Iso8608 {
+                class: self.iso_class.parse()?,
+                seed: self.seed,
+                correlated: self.correlated,
+            },
+            TerrainKind::File => TerrainChoice::File(self.terrain_file.clone().ok_or_else(
+                || {
+                    InputError::invalid(
+                        "command line",
+                        "--terrain-file",
+                        "(none)",
+                        "--terrain file needs --terrain-file FILE",
+                    )
+                },
+            )?),
+        };
+        if self.solver == DriveSolverArg::Linear {
+            return Err(InputError::invalid(
+                "command line",
+                "--solver",
+                "linear",
+                "the linear reference is not part of this build yet (helper \"linear\")",
+            ));
+        }
+        Ok((o, terrain))
     }
 }

@@ -9,7 +9,7 @@ use clap::Parser;
 
 use boomdyn::Error;
 use cli::{
-    Cli, Command, CompareArgs, ExcitationKind, Format, IdentifyDampingArgs, ModesArgs,
+    Cli, Command, CompareArgs, DriveArgs, ExcitationKind, Format, IdentifyDampingArgs, ModesArgs,
     ObstacleArgs, RunArgs, SweepArgs, ValidateArgs,
 };
 
@@ -23,6 +23,7 @@ fn main() -> ExitCode {
         Command::IdentifyDamping(args) => identify_damping(args),
         Command::Modes(args) => modes(args),
         Command::Obstacle(args) => obstacle(args),
+        Command::Drive(args) => drive(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -233,6 +234,49 @@ fn obstacle(args: &ObstacleArgs) -> Result<(), Error> {
             "{}",
             boomdyn::chassis::format_crossing_text(&crossing.summary)
         ),
+    }
+    Ok(())
+}
+
+fn drive(args: &DriveArgs) -> Result<(), Error> {
+    use boomdyn::multibody::{drive, files, Layout};
+    use std::io::IsTerminal;
+    let model = boomdyn::model::load_model(args.model.as_deref())?;
+    let (options, terrain) = args.request()?;
+    let layout = Layout::from_model(&model, &options.layout)?;
+    let (road, name) = drive::build_road(&model, &layout, &terrain, &options)?;
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = indicatif::ProgressBar::new(1);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("drive {bar:40} {pos}/{len} steps {eta}")
+                .expect("valid template"),
+        );
+        b
+    });
+    let mut progress = |k: usize, n: usize| {
+        if let Some(b) = &bar {
+            b.set_length(n as u64);
+            b.set_position(k as u64);
+        }
+    };
+    let result = drive::run_layout(&model, &layout, road, &name, &options, &mut progress)?;
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let json = files::summary_json(&result);
+    if let Some(dir) = &args.out {
+        boomdyn::output::write_outputs(
+            dir,
+            &[
+                ("drive.csv", files::drive_csv(&result)),
+                ("nozzles.csv", files::nozzles_csv(&result)),
+                ("summary.json", json.clone().into_bytes()),
+            ],
+        )?;
+    }
+    match args.format {
+        Format::Json => println!("{json}"),
+        Format::Text => print!("{}", files::summary_text(&result)),
     }
     Ok(())
 }

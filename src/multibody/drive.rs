@@ -314,3 +314,68 @@ pub fn run_layout(
         summary,
     })
 }
+
+/// Which road a drive crosses.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TerrainChoice {
+    /// The model's block (`[obstacle]`) under one or both tracks.
+    Block(BlockSide),
+    /// An ISO 8608 random profile.
+    Iso8608 {
+        /// Class letter A..H.
+        class: crate::terrain::Iso8608Class,
+        /// Seed.
+        seed: u64,
+        /// Right track equal to the left.
+        correlated: bool,
+    },
+    /// A CSV `x_m,left_m,right_m`.
+    File(std::path::PathBuf),
+}
+
+/// Length over which a generated profile fades in from flat ground, m (the drive starts at
+/// static equilibrium on flat ground).
+pub const ISO_FADE_IN_M: f64 = 5.0;
+
+/// The road of `choice` and its description.
+pub fn build_road(
+    model: &Model,
+    layout: &Layout,
+    choice: &TerrainChoice,
+    options: &DriveOptions,
+) -> Result<(Box<dyn RoadProfile>, String), InputError> {
+    Ok(match choice {
+        TerrainChoice::Block(side) => (
+            Box::new(block_road(model, layout, *side)?),
+            format!(
+                "block {} x {} m under {side}",
+                model.obstacle.height, model.obstacle.length
+            ),
+        ),
+        TerrainChoice::Iso8608 {
+            class,
+            seed,
+            correlated,
+        } => {
+            let profile = crate::terrain::Iso8608Profile {
+                class: *class,
+                seed: *seed,
+                correlated: *correlated,
+                length_m: options.world.speed * options.duration + 2.0 * ISO_FADE_IN_M,
+            };
+            (
+                Box::new(crate::terrain::Road::iso8608(&profile, ISO_FADE_IN_M)?),
+                format!(
+                    "ISO 8608 class {class:?}, seed {seed}{}",
+                    if *correlated { ", correlated" } else { "" }
+                ),
+            )
+        }
+        TerrainChoice::File(path) => (
+            Box::new(crate::terrain::Road::Sampled(
+                crate::terrain::read_profile_csv(path)?,
+            )),
+            format!("file {}", path.display()),
+        ),
+    })
+}

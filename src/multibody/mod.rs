@@ -11,3 +11,4 @@ pub mod boom;
 pub mod road;
 pub mod world;
 pub mod drive;
+pub mod files;

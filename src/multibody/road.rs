@@ -15,13 +15,16 @@
 //! `F = max(0, k delta + c delta')`, pushing only (the tyre law of [`crate::chassis::tyre`]
 //! with a vertical normal).
 
-/// A wheel track.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Track {
-    /// y = +track/2.
-    Left,
-    /// y = -track/2.
-    Right,
+pub use crate::terrain::Track;
+
+/// The terrain module's roads (block, half-sine, ISO 8608, CSV) as tyre inputs.
+impl RoadProfile for crate::terrain::Road {
+    fn height(&self, track: Track, x: f64) -> f64 {
+        crate::terrain::Road::height(self, track, x)
+    }
+    fn envelope(&self, track: Track, x: f64, radius: f64) -> f64 {
+        self.enveloping_hub_height(track, x, radius) - radius
+    }
 }
 
 /// Road height per track, m, at world x (m).
@@ -89,16 +92,8 @@ impl ContactModel {
     }
 }
 
-/// Which tracks a block lies under.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum BlockSide {
-    /// Left track only.
-    Left,
-    /// Right track only.
-    Right,
-    /// Both tracks.
-    Both,
-}
+/// Which tracks a block lies under (the terrain module's [`crate::terrain::Side`]).
+pub use crate::terrain::Side as BlockSide;
 
 /// A rectangular block `x0 <= x <= x0 + length`, height `height`, on flat ground.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -8,7 +8,7 @@ pub mod layout;
 
 pub use layout::{BodyLayout, BoomsLayout, FrameLayout, Layout, LayoutOptions, WheelLayout};
 pub mod boom;
-pub mod road;
-pub mod world;
 pub mod drive;
 pub mod files;
+pub mod road;
+pub mod world;

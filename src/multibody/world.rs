@@ -68,7 +68,8 @@ pub struct WorldOptions {
     pub contact: ContactModel,
     /// Boom coupling.
     pub coupling: BoomCoupling,
-    /// Initial vertical velocity of the whole sprayer, m/s (0 = at rest; the energy check).
+    /// Vertical velocity given to the sprayer by an impulse on the chassis over the first step,
+    /// m/s (0 = at rest; the energy check).
     pub initial_heave_velocity: f64,
     /// `true` switches every damper off (tyres, suspension, roll, booms): the energy check.
     pub dampers_off: bool,
@@ -247,7 +248,6 @@ impl DriveWorld {
                 .can_sleep(false),
         );
         let c = &layout.chassis;
-        let v0 = Vector::new(0.0, 0.0, options.initial_heave_velocity);
         let chassis = world.insert_body(
             RigidBodyBuilder::dynamic()
                 .translation(com_c)
@@ -323,7 +323,11 @@ impl DriveWorld {
                     w.damping_n_s_per_m
                 },
                 radius: w.radius_m,
-                track: if i % 2 == 0 { Track::Left } else { Track::Right },
+                track: if i % 2 == 0 {
+                    Track::Left
+                } else {
+                    Track::Right
+                },
             }
         });
         let booms = [boom.static_state(1.0), boom.static_state(-1.0)];
@@ -350,19 +354,6 @@ impl DriveWorld {
             roll_locked,
             last_forces: [0.0; 4],
         };
-        if options.initial_heave_velocity != 0.0 {
-            let (mb, _) = out
-                .world
-                .multibody_joints
-                .get_mut(out.carrier_joint)
-                .expect("inserted above");
-            // generalized velocity: the carrier's free dofs come first (lin z, ang y)
-            mb.generalized_velocity_mut()[0] = v0.z;
-            mb.update_rigid_bodies(&mut out.world.bodies, false);
-            for h in [carrier, out.chassis, out.frame] {
-                out.world.bodies[h].set_linvel(v0, false);
-            }
-        }
         out.last_forces = out.tyre_forces()?;
         Ok(out)
     }
@@ -402,19 +393,50 @@ impl DriveWorld {
         )
     }
 
+    /// Current velocities from the multibody's generalized velocities (rapier refreshes the
+    /// links' rigid-body velocities only at the start of the next step): `(chassis centre of
+    /// mass velocity, chassis angular velocity, frame angular velocity, frame joint rate)`.
+    fn velocities(&self) -> (Vector, Vector, Vector, Vector) {
+        let (_, cv) = self.joint_coords(self.carrier_joint);
+        let (_, rv) = self.joint_coords(self.chassis_joint);
+        let (_, fv) = self.joint_coords(self.frame_joint);
+        let rot = *self.body(self.chassis).rotation();
+        let n_x = rot * Vector::X;
+        let n_z = rot * Vector::Z;
+        let v_c = Vector::new(0.0, 0.0, cv[0]);
+        let w_c = Vector::new(0.0, cv[1], 0.0) + n_x * rv[0];
+        let droll = if self.roll_locked { 0.0 } else { fv[1] };
+        let w_f = w_c + n_x * droll;
+        (v_c, w_c, w_f, n_z * fv[0])
+    }
+
+    /// Velocity of a point fixed on the chassis, world.
+    fn chassis_point_velocity(&self, p: Vector) -> Vector {
+        let (v_c, w_c, _, _) = self.velocities();
+        v_c + w_c.cross(p - self.body(self.chassis).translation())
+    }
+
+    /// Velocity of a point fixed on the frame, world.
+    fn frame_point_velocity(&self, p: Vector) -> Vector {
+        let (_, _, w_f, rel) = self.velocities();
+        let m = self.body(self.frame).translation();
+        self.chassis_point_velocity(m) + rel + w_f.cross(p - m)
+    }
+
     fn hub(&self, w: &Wheel) -> Vector {
-        self.body(self.chassis).position().transform_point(w.local_hub)
+        self.body(self.chassis)
+            .position()
+            .transform_point(w.local_hub)
     }
 
     /// Tyre forces of the current state, N (vertical, up).
     fn tyre_forces(&self) -> Result<[f64; 4], NumericalError> {
-        let chassis = self.body(self.chassis);
         let speed = self.options.speed;
         let t = self.time();
         let mut out = [0.0; 4];
         for (w, f) in self.wheels.iter().zip(&mut out) {
             let hub = self.hub(w);
-            let vel = chassis.velocity_at_point(hub);
+            let vel = self.chassis_point_velocity(hub);
             let x = hub.x + speed * t;
             let contact = self.options.contact;
             let road = contact.effective_height(self.road.as_ref(), w.track, x, w.radius);
@@ -441,8 +463,7 @@ impl DriveWorld {
     }
 
     fn mount_velocity(&self) -> Vector {
-        let fr = self.body(self.frame);
-        fr.velocity_at_point(fr.translation())
+        self.frame_point_velocity(self.body(self.frame).translation())
     }
 
     /// Advances one step. Returns the sample at the new time.
@@ -463,7 +484,11 @@ impl DriveWorld {
         let damp = !self.options.dampers_off;
         let susp = self.preload
             - fl.stiffness_n_per_m * dz
-            - if damp { fl.damping_n_s_per_m * dz_rate } else { 0.0 };
+            - if damp {
+                fl.damping_n_s_per_m * dz_rate
+            } else {
+                0.0
+            };
         let roll_moment = if self.roll_locked {
             0.0
         } else {
@@ -479,7 +504,7 @@ impl DriveWorld {
         let (nf_z, nf_x) = self.frame_axes();
         let mount = self.body(self.frame).translation();
         let v_mount0 = self.mount_velocity();
-        let w_frame0 = self.body(self.frame).angvel();
+        let w_frame0 = self.velocities().2;
         let two_way = self.options.coupling == BoomCoupling::TwoWay;
         let (mut boom_force, mut boom_moment) = (0.0, 0.0);
         for s in &mut self.booms {
@@ -495,7 +520,18 @@ impl DriveWorld {
             let ch = &mut self.world.bodies[self.chassis];
             ch.reset_forces(false);
             ch.reset_torques(false);
-            ch.add_force(Vector::new(0.0, 0.0, -self.layout.chassis.mass_kg * g), false);
+            ch.add_force(
+                Vector::new(0.0, 0.0, -self.layout.chassis.mass_kg * g),
+                false,
+            );
+            if self.steps == 0 && self.options.initial_heave_velocity != 0.0 {
+                // the initial heave: an impulse over the first step
+                let total = self.layout.total_mass_kg();
+                ch.add_force(
+                    Vector::new(0.0, 0.0, total * self.options.initial_heave_velocity / dt),
+                    false,
+                );
+            }
             for (hub, f) in hubs.iter().zip(&forces) {
                 ch.add_force_at_point(Vector::new(0.0, 0.0, *f), *hub, false);
             }
@@ -527,7 +563,7 @@ impl DriveWorld {
         self.world.step();
         self.steps += 1;
         let v_mount1 = self.mount_velocity();
-        let w_frame1 = self.body(self.frame).angvel();
+        let w_frame1 = self.velocities().2;
         let a = (v_mount1 - v_mount0) / dt;
         let specific = nf_z.dot(a) + g * nf_z.z;
         let roll_acc = nf_x.dot(w_frame1 - w_frame0) / dt;
@@ -537,9 +573,15 @@ impl DriveWorld {
         self.prev_mount_acceleration = a;
         self.last_forces = self.tyre_forces()?;
         let sample = self.sample();
-        let finite = [sample.heave, sample.pitch, sample.roll, sample.tip_abs[0], sample.tip_abs[1]]
-            .iter()
-            .all(|v| v.is_finite() && v.abs() < 1e3);
+        let finite = [
+            sample.heave,
+            sample.pitch,
+            sample.roll,
+            sample.tip_abs[0],
+            sample.tip_abs[1],
+        ]
+        .iter()
+        .all(|v| v.is_finite() && v.abs() < 1e3);
         if !finite {
             return Err(NumericalError::Diverged {
                 time: self.time(),
@@ -610,19 +652,18 @@ impl DriveWorld {
         let g = self.layout.gravity_m_s2;
         let ch = self.body(self.chassis);
         let c = &self.layout.chassis;
-        let w = ch.angvel();
+        let (v_c, w, wf, _) = self.velocities();
         let r = *ch.rotation();
         let wl = r.inverse() * w;
         let i = v3(c.inertia_kg_m2);
-        let mut e = 0.5 * c.mass_kg * ch.linvel().length_squared()
+        let mut e = 0.5 * c.mass_kg * v_c.length_squared()
             + 0.5 * (i.x * wl.x * wl.x + i.y * wl.y * wl.y + i.z * wl.z * wl.z);
         e += c.mass_kg * g * (ch.translation().z - self.chassis_com0.z);
         // frame and rigid booms with their true mass properties
         let fr = self.body(self.frame);
         let pose = fr.position();
         let com = pose.transform_point(self.frame_true.local_com);
-        let v = fr.velocity_at_point(com);
-        let wf = fr.angvel();
+        let v = self.frame_point_velocity(com);
         let wfl = pose.rotation.inverse() * wf;
         let inertia = self.frame_true.reconstruct_inertia_matrix();
         let iw = inertia * wfl;

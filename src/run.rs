@@ -129,6 +129,7 @@ pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
             ));
         }
     }
+    check_mass_bookkeeping(request)?;
     let max_elements = crate::fe::boom::MAX_ELEMENTS;
     if !(1..=max_elements).contains(&request.fe.elements) {
         return Err(InputError::invalid(
@@ -162,6 +163,39 @@ pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
             request.dt,
             format!("duration / dt must not exceed {MAX_SAMPLES} samples"),
         ));
+    }
+    Ok(())
+}
+
+/// Refuses the combinations that would count a mass twice (PHYSICS.md, mass bookkeeping).
+///
+/// The coupled FE model holds the axle (`m1 - m2 - 2 rho A L`), the boom frame and both booms
+/// as separate, dynamically coupled masses, and takes a force on the axle. rapier's literal
+/// dynamic tyre force (`--excitation rapier-tyre-force`) is the force that accelerated
+/// rapier's rigid front-axle share m1, the booms and m2 riding on it rigidly: it already holds
+/// their rigid inertia (and is a tyre force, which the coupled model's own tyre would pass a
+/// second time). Driving the coupled model with it counts the booms' and m2's inertia twice.
+/// The road-equivalent force `F_dyn + k1 y1 + c1 y1'` (`--excitation rapier`) is the road's
+/// input through the tyre, `k1 u + c1 u'` in contact, free of any mass, and the paper's pulse
+/// is an external force on a chain whose total mass is m1 after the fix: both are accepted.
+pub fn check_mass_bookkeeping(request: &RunRequest) -> Result<(), InputError> {
+    let fe_runs = matches!(request.method, Method::Fe | Method::Both);
+    if fe_runs && request.fe.coupling == crate::fe::Coupling::Coupled {
+        if let ExcitationRequest::Rapier {
+            input: crate::chassis::RapierInput::TyreForce,
+            ..
+        } = request.excitation
+        {
+            return Err(InputError::invalid(
+                "command line",
+                "--excitation",
+                "rapier-tyre-force",
+                "with --coupling coupled this counts the booms' and m2's inertia twice: rapier's \
+                 tyre force already accelerated them rigidly with the axle, and the coupled \
+                 model adds them again as its own masses (use --excitation rapier, the \
+                 road-equivalent force, or --coupling one-way)",
+            ));
+        }
     }
     Ok(())
 }

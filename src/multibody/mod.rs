@@ -8,6 +8,7 @@ pub mod layout;
 
 pub use layout::{BodyLayout, BoomsLayout, FrameLayout, Layout, LayoutOptions, WheelLayout};
 pub mod boom;
+pub mod drive;
+pub mod linear;
 pub mod road;
 pub mod world;
-pub mod drive;

@@ -5,10 +5,11 @@
 //! - [`layout`]: the resolved model (masses, centres of mass, inertias, hubs, springs, booms).
 
 pub mod layout;
+pub mod linear;
 
 pub use layout::{BodyLayout, BoomsLayout, FrameLayout, Layout, LayoutOptions, WheelLayout};
 pub mod boom;
-pub mod drive;
-pub mod linear;
 pub mod road;
 pub mod world;
+pub mod drive;
+pub mod files;

@@ -5,6 +5,7 @@
 //! - [`layout`]: the resolved model (masses, centres of mass, inertias, hubs, springs, booms).
 
 pub mod layout;
+pub mod linear;
 
 pub use layout::{BodyLayout, BoomsLayout, FrameLayout, Layout, LayoutOptions, WheelLayout};
 pub mod boom;

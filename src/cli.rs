@@ -689,14 +689,6 @@ impl DriveArgs {
                 })?)
             }
         };
-        if self.solver == DriveSolverArg::Linear {
-            return Err(InputError::invalid(
-                "command line",
-                "--solver",
-                "linear",
-                "the linear reference is not part of this build yet (helper \"linear\")",
-            ));
-        }
         Ok((o, terrain))
     }
 }

@@ -259,7 +259,18 @@ fn drive(args: &DriveArgs) -> Result<(), Error> {
             b.set_position(k as u64);
         }
     };
-    let result = drive::run_layout(&model, &layout, road, &name, &options, &mut progress)?;
+    let result = if args.solver == cli::DriveSolverArg::Linear {
+        let edges = match &terrain {
+            drive::TerrainChoice::Block(_) => {
+                let b = drive::block_road(&model, &layout, boomdyn::multibody::road::BlockSide::Both)?;
+                vec![b.leading_edge, b.leading_edge + b.length]
+            }
+            _ => Vec::new(),
+        };
+        drive::run_linear(&model, &layout, road.as_ref(), &edges, &name, &options)?
+    } else {
+        drive::run_layout(&model, &layout, road, &name, &options, &mut progress)?
+    };
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
@@ -269,9 +280,11 @@ fn drive(args: &DriveArgs) -> Result<(), Error> {
             dir,
             &[
                 ("drive.csv", files::drive_csv(&result)),
-                ("nozzles.csv", files::nozzles_csv(&result)),
                 ("summary.json", json.clone().into_bytes()),
-            ],
+            ]
+            .into_iter()
+            .chain((!result.nozzle_y.is_empty()).then(|| ("nozzles.csv", files::nozzles_csv(&result))))
+            .collect::<Vec<_>>(),
         )?;
     }
     match args.format {

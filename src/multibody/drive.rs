@@ -258,6 +258,19 @@ pub fn run_layout(
         }
     }
     progress(steps, steps);
+    Ok(summarize(model, layout, terrain, options, samples, nozzle_y, nozzles))
+}
+
+/// The summary of sampled histories (any solver).
+pub fn summarize(
+    model: &Model,
+    layout: &Layout,
+    terrain: &str,
+    options: &DriveOptions,
+    samples: Vec<Sample>,
+    nozzle_y: Vec<f64>,
+    nozzles: Vec<Vec<f64>>,
+) -> DriveResult {
     let t: Vec<f64> = samples.iter().map(|s| s.t).collect();
     let tips = Tips {
         left: Extremes::of(&t, samples.iter().map(|s| s.tip_abs[0])),
@@ -311,12 +324,40 @@ pub fn run_layout(
         layout: layout.clone(),
         assumptions: model.multibody.assumptions.clone(),
     };
-    Ok(DriveResult {
+    DriveResult {
         samples,
         nozzle_y,
         nozzles,
         summary,
-    })
+    }
+}
+
+/// The linear reference ([`super::linear`]) on the same grid: point contact only; no nozzle
+/// heights (the reference reports the contract's drive.csv columns).
+pub fn run_linear(
+    model: &Model,
+    layout: &Layout,
+    road: &dyn RoadProfile,
+    breakpoints_x: &[f64],
+    terrain: &str,
+    options: &DriveOptions,
+) -> Result<DriveResult, Error> {
+    options.validate()?;
+    if options.world.contact != ContactModel::Point {
+        return Err(InputError::invalid(
+            "command line",
+            "--contact",
+            "envelope",
+            "the linear reference is the point-contact linearisation: use --contact point",
+        )
+        .into());
+    }
+    let steps = (options.duration / options.world.dt).round() as usize;
+    let lin = super::linear::LinearModel::from_layout(layout)?;
+    let samples = lin.respond(road, options.world.speed, options.world.dt, steps, breakpoints_x)?;
+    let mut options = options.clone();
+    options.world.coupling = BoomCoupling::TwoWay;
+    Ok(summarize(model, layout, terrain, &options, samples, Vec::new(), Vec::new()))
 }
 
 /// Which road a drive crosses.

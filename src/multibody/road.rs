@@ -22,6 +22,9 @@ impl RoadProfile for crate::terrain::Road {
     fn height(&self, track: Track, x: f64) -> f64 {
         crate::terrain::Road::height(self, track, x)
     }
+    fn slope(&self, track: Track, x: f64) -> f64 {
+        crate::terrain::Road::slope(self, track, x)
+    }
     fn envelope(&self, track: Track, x: f64, radius: f64) -> f64 {
         self.enveloping_hub_height(track, x, radius) - radius
     }
@@ -31,6 +34,13 @@ impl RoadProfile for crate::terrain::Road {
 pub trait RoadProfile: Send + Sync {
     /// Height of the road under `track` at `x`, m.
     fn height(&self, track: Track, x: f64) -> f64;
+
+    /// Slope of the road `dh/dx` at `x` (a jump contributes no rate: the deflection jumps).
+    /// The default is a central difference over [`SLOPE_STEP_M`].
+    fn slope(&self, track: Track, x: f64) -> f64 {
+        let e = SLOPE_STEP_M;
+        (self.height(track, x + e) - self.height(track, x - e)) / (2.0 * e)
+    }
 
     /// Rigid-circle envelope `h_e(x)` for a tyre of `radius` (see the module doc). The
     /// default samples the circle at [`ENVELOPE_SAMPLES`] points; profiles with jumps
@@ -77,7 +87,8 @@ impl ContactModel {
         }
     }
 
-    /// Slope of the effective road at `x` (central difference), for the deflection rate.
+    /// Slope of the effective road at `x`, for the deflection rate: the road's own slope for
+    /// point contact, a central difference of the (continuous) envelope otherwise.
     pub fn effective_slope(
         &self,
         road: &dyn RoadProfile,
@@ -85,6 +96,9 @@ impl ContactModel {
         x: f64,
         radius: f64,
     ) -> f64 {
+        if *self == ContactModel::Point {
+            return road.slope(track, x);
+        }
         let e = SLOPE_STEP_M;
         (self.effective_height(road, track, x + e, radius)
             - self.effective_height(road, track, x - e, radius))
@@ -126,6 +140,10 @@ impl RoadProfile for BlockRoad {
         } else {
             0.0
         }
+    }
+
+    fn slope(&self, _track: Track, _x: f64) -> f64 {
+        0.0
     }
 
     fn envelope(&self, track: Track, x: f64, radius: f64) -> f64 {

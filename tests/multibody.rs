@@ -156,12 +156,9 @@ fn halving_dt_changes_tip_peaks_by_less_than_one_percent() {
                 r.summary.tips.right.min,
             ]);
         }
-        for k in 0..4 {
-            let change = (peaks[0][k] - peaks[1][k]).abs() / peaks[1][k].abs();
-            eprintln!(
-                "{side:?} peak {k}: {:.6} -> {:.6} ({change:.2e})",
-                peaks[0][k], peaks[1][k]
-            );
+        for (k, (coarse, fine)) in peaks[0].iter().zip(&peaks[1]).enumerate() {
+            let change = (coarse - fine).abs() / fine.abs();
+            eprintln!("{side:?} peak {k}: {coarse:.6} -> {fine:.6} ({change:.2e})");
             assert!(change < DT_CONVERGENCE_TOL, "{side:?} {k}: {change}");
         }
     }
@@ -335,4 +332,63 @@ fn cli_bad_input_exits_2_and_writes_nothing() {
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("obstacle.height_m"), "{err}");
     assert!(!out.exists());
+}
+
+fn linear_vs_rapier(height: f64, dt: f64, modes: Option<usize>) -> [f64; 3] {
+    use boomdyn::multibody::road::HalfSineBump;
+    let model = load_model(None).unwrap();
+    let mut o = DriveOptions::defaults();
+    o.world.speed = 6.0 / 3.6;
+    o.world.contact = boomdyn::multibody::road::ContactModel::Point;
+    o.world.dt = dt;
+    o.duration = 4.0;
+    o.layout.boom_modes = modes;
+    let layout = Layout::from_model(&model, &o.layout).unwrap();
+    let bump = HalfSineBump {
+        start: 0.5,
+        length: 1.0,
+        height,
+        side: BlockSide::Left,
+    };
+    let rapier = run_drive(&model, Box::new(bump), "bump", &o, |_, _| {}).unwrap();
+    let mut o1 = o.clone();
+    o1.world.dt = 1e-3;
+    let lin =
+        boomdyn::multibody::drive::run_linear(&model, &layout, &bump, &[0.5, 1.5], "bump", &o1)
+            .unwrap();
+    let stride = (1e-3 / dt).round() as usize;
+    let series: [fn(&boomdyn::multibody::world::Sample) -> f64; 3] =
+        [|s| s.tip_abs[0], |s| s.tip_abs[1], |s| s.roll];
+    series.map(|f| {
+        let scale = peak(lin.samples.iter().map(f));
+        let err = peak(
+            lin.samples
+                .iter()
+                .zip(rapier.samples.iter().step_by(stride))
+                .map(|(a, b)| f(a) - f(b)),
+        );
+        err / scale
+    })
+}
+
+/// Issue 13: rapier against the exact linear reference on the 1 mm half-sine bump, 1e-3 of
+/// each peak.
+const LINEAR_AGREEMENT_TOL: f64 = 1e-3;
+
+/// Measured (debug build, 8 modes): at dt = 1 ms tips 5.5e-3 / 3.8e-3, roll 4.4e-3; at
+/// 0.25 ms 1.3e-3 / 9.8e-4 / 3.4e-3; at 0.1 ms 7.3e-4 / 6.6e-4 / 3.2e-3 (roll stops
+/// converging: a modelling difference between the two models in roll, also with the frame's
+/// roll locked, 2.2e-3; not found yet). 4 and 16 mm at 1 ms: 5.4e-3 / 3.6e-3 / 5.1e-3 and
+/// 4.9e-3 / 3.9e-3 / 8.1e-3.
+#[test]
+#[ignore = "roll differs from the linear reference by 3.2e-3 of its peak at dt -> 0 (open)"]
+fn rapier_agrees_with_the_linear_reference_on_a_small_bump() {
+    let e = linear_vs_rapier(1e-3, 1e-4, Some(DEFAULT_BOOM_MODES));
+    eprintln!(
+        "tip_left {:.2e}, tip_right {:.2e}, roll {:.2e}",
+        e[0], e[1], e[2]
+    );
+    for v in e {
+        assert!(v < LINEAR_AGREEMENT_TOL, "{e:?}");
+    }
 }

@@ -41,10 +41,10 @@ use super::layout::BoomsLayout;
 #[derive(Debug, Clone)]
 enum Operators {
     Full {
-        mass: SymmetricProfile,
-        damping: SymmetricProfile,
-        stiffness: SymmetricProfile,
-        step: ProfileCholesky,
+        mass: Box<SymmetricProfile>,
+        damping: Box<SymmetricProfile>,
+        stiffness: Box<SymmetricProfile>,
+        step: Box<ProfileCholesky>,
     },
     Modal {
         /// Mass-normalised shapes over the free DOFs, `shapes[i]`.
@@ -126,10 +126,10 @@ impl BoomOperator {
                 let step = s.cholesky("boom Newmark matrix S")?;
                 (
                     Operators::Full {
-                        mass: beam.mass.clone(),
-                        damping,
-                        stiffness: beam.stiffness.clone(),
-                        step,
+                        mass: Box::new(beam.mass.clone()),
+                        damping: Box::new(damping),
+                        stiffness: Box::new(beam.stiffness.clone()),
+                        step: Box::new(step),
                     },
                     b1,
                     b2,
@@ -226,8 +226,12 @@ impl BoomOperator {
             Operators::Modal {
                 damping, stiffness, ..
             } => {
-                for i in 0..out.len() {
-                    out[i] = -damping[i] * p[i] - stiffness[i] * q[i];
+                for ((o, (c, k)), (p, q)) in out
+                    .iter_mut()
+                    .zip(damping.iter().zip(stiffness))
+                    .zip(p.iter().zip(q))
+                {
+                    *o = -c * p - k * q;
                 }
             }
         }
@@ -270,13 +274,16 @@ impl BoomOperator {
     /// `(force along the frame's z, moment about its x)` excluding the added-mass terms.
     pub fn begin_step(&self, s: &mut BoomState) -> (f64, f64) {
         let dt = self.dt;
-        let n = s.w.len();
-        let mut p = vec![0.0; n];
-        let mut q = vec![0.0; n];
-        for i in 0..n {
-            p[i] = s.v[i] + 0.5 * dt * s.a[i];
-            q[i] = s.w[i] + dt * s.v[i] + 0.25 * dt * dt * s.a[i];
-        }
+        let p: Vec<f64> =
+            s.v.iter()
+                .zip(&s.a)
+                .map(|(v, a)| v + 0.5 * dt * a)
+                .collect();
+        let q: Vec<f64> =
+            s.w.iter()
+                .zip(s.v.iter().zip(&s.a))
+                .map(|(w, (v, a))| w + dt * v + 0.25 * dt * dt * a)
+                .collect();
         let mut y = std::mem::take(&mut s.y);
         self.elastic_force(&p, &q, &mut y);
         self.solve_step(&mut y);

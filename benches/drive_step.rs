@@ -1,0 +1,38 @@
+//! `boomdyn drive`: one step of the multibody world with two 40-element booms (full FE and
+//! 8 modes), and 5 s simulated at dt = 1 ms (issue 13 targets: < 50 ms full FE, < 10 ms
+//! modal).
+
+use criterion::{criterion_group, criterion_main, Criterion};
+
+use boomdyn::model::load_model;
+use boomdyn::multibody::drive::{block_road, run_drive, DriveOptions, DEFAULT_BOOM_MODES};
+use boomdyn::multibody::road::BlockSide;
+use boomdyn::multibody::world::DriveWorld;
+use boomdyn::multibody::Layout;
+
+fn bench(c: &mut Criterion) {
+    let model = load_model(None).unwrap();
+    for (name, modes) in [("fe40", None), ("modal8", Some(DEFAULT_BOOM_MODES))] {
+        let mut o = DriveOptions::defaults();
+        o.layout.boom_modes = modes;
+        let layout = Layout::from_model(&model, &o.layout).unwrap();
+        let road = block_road(&model, &layout, BlockSide::Left).unwrap();
+        let mut world = DriveWorld::new(&layout, Box::new(road), &o.world).unwrap();
+        c.bench_function(&format!("drive_step/one_step/{name}"), |b| {
+            b.iter(|| world.step().unwrap())
+        });
+        c.bench_function(&format!("drive_step/5s_dt1ms/{name}"), |b| {
+            b.iter(|| {
+                let road = block_road(&model, &layout, BlockSide::Left).unwrap();
+                run_drive(&model, Box::new(road), "block", &o, |_, _| {}).unwrap()
+            })
+        });
+    }
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(10);
+    targets = bench
+}
+criterion_main!(benches);

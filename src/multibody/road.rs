@@ -43,8 +43,9 @@ pub trait RoadProfile: Send + Sync {
     }
 
     /// Rigid-circle envelope `h_e(x)` for a tyre of `radius` (see the module doc). The
-    /// default samples the circle at [`ENVELOPE_SAMPLES`] points; profiles with jumps
-    /// override it with the exact corner contact.
+    /// default samples the circle at [`ENVELOPE_SAMPLES`] points, which suits smooth profiles
+    /// only (near a corner the sampling misses the corner by up to half a spacing, about
+    /// 1e-3 m of envelope): profiles with corners override it with the exact contact.
     fn envelope(&self, track: Track, x: f64, radius: f64) -> f64 {
         let n = ENVELOPE_SAMPLES;
         let mut best = f64::NEG_INFINITY;
@@ -207,32 +208,27 @@ impl RoadProfile for HalfSineBump {
 mod tests {
     use super::*;
 
-    /// The sampled envelope resolves the circle to (2R / samples)^2 / R: about 1e-5 m here.
-    const SAMPLED_ENVELOPE_TOL: f64 = 2e-5;
+    /// Two closed forms of the same circle-on-corner geometry: rounding only.
+    const ENVELOPE_TOL: f64 = 1e-12;
 
     #[test]
-    fn exact_block_envelope_matches_the_sampled_one() {
-        struct Sampled(BlockRoad);
-        impl RoadProfile for Sampled {
-            fn height(&self, t: Track, x: f64) -> f64 {
-                self.0.height(t, x)
-            }
-        }
+    fn block_envelope_matches_the_terrain_modules_independent_one() {
         let b = BlockRoad {
             leading_edge: 1.0,
             length: 0.1,
             height: 0.1,
             side: BlockSide::Left,
         };
+        let feature = crate::terrain::RoadFeature::paper_block(1.0, BlockSide::Left).unwrap();
+        let other = crate::terrain::Road::Feature(feature);
         for i in 0..200 {
             let x = 0.4 + i as f64 * 0.006;
-            let exact = b.envelope(Track::Left, x, 0.45);
-            let sampled = Sampled(b).envelope(Track::Left, x, 0.45);
-            assert!(
-                (exact - sampled).abs() < SAMPLED_ENVELOPE_TOL,
-                "{x}: {exact} {sampled}"
-            );
-            assert_eq!(b.envelope(Track::Right, x, 0.45), 0.0);
+            for track in [Track::Left, Track::Right] {
+                let mine = b.envelope(track, x, 0.45);
+                let theirs = RoadProfile::envelope(&other, track, x, 0.45);
+                assert!((mine - theirs).abs() < ENVELOPE_TOL, "{x}: {mine} {theirs}");
+                assert_eq!(b.height(track, x), other.height(track, x));
+            }
         }
     }
 }

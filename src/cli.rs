@@ -621,6 +621,10 @@ pub struct DriveArgs {
         allow_hyphen_values = true
     )]
     pub duration: f64,
+    /// rapier and boom steps per output step (rapier's integrator is first order in its
+    /// step).
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub substeps: usize,
     /// Folder for drive.csv, nozzles.csv and summary.json (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -647,6 +651,7 @@ impl DriveArgs {
         o.world.speed = self.speed * KMH_TO_M_PER_S;
         o.world.dt = self.dt;
         o.duration = self.duration;
+        o.substeps = self.substeps;
         o.world.contact = match self.contact {
             ContactArg::Point => ContactModel::Point,
             ContactArg::Envelope => ContactModel::Envelope,

@@ -334,13 +334,13 @@ fn cli_bad_input_exits_2_and_writes_nothing() {
     assert!(!out.exists());
 }
 
-fn linear_vs_rapier(height: f64, dt: f64, modes: Option<usize>) -> [f64; 3] {
+fn linear_vs_rapier(height: f64, substeps: usize, modes: Option<usize>) -> [f64; 3] {
     use boomdyn::multibody::road::HalfSineBump;
     let model = load_model(None).unwrap();
     let mut o = DriveOptions::defaults();
     o.world.speed = 6.0 / 3.6;
     o.world.contact = boomdyn::multibody::road::ContactModel::Point;
-    o.world.dt = dt;
+    o.substeps = substeps;
     o.duration = 4.0;
     o.layout.boom_modes = modes;
     let layout = Layout::from_model(&model, &o.layout).unwrap();
@@ -351,12 +351,9 @@ fn linear_vs_rapier(height: f64, dt: f64, modes: Option<usize>) -> [f64; 3] {
         side: BlockSide::Left,
     };
     let rapier = run_drive(&model, Box::new(bump), "bump", &o, |_, _| {}).unwrap();
-    let mut o1 = o.clone();
-    o1.world.dt = 1e-3;
     let lin =
-        boomdyn::multibody::drive::run_linear(&model, &layout, &bump, &[0.5, 1.5], "bump", &o1)
+        boomdyn::multibody::drive::run_linear(&model, &layout, &bump, &[0.5, 1.5], "bump", &o)
             .unwrap();
-    let stride = (1e-3 / dt).round() as usize;
     let series: [fn(&boomdyn::multibody::world::Sample) -> f64; 3] =
         [|s| s.tip_abs[0], |s| s.tip_abs[1], |s| s.roll];
     series.map(|f| {
@@ -364,7 +361,7 @@ fn linear_vs_rapier(height: f64, dt: f64, modes: Option<usize>) -> [f64; 3] {
         let err = peak(
             lin.samples
                 .iter()
-                .zip(rapier.samples.iter().step_by(stride))
+                .zip(&rapier.samples)
                 .map(|(a, b)| f(a) - f(b)),
         );
         err / scale
@@ -375,15 +372,15 @@ fn linear_vs_rapier(height: f64, dt: f64, modes: Option<usize>) -> [f64; 3] {
 /// each peak.
 const LINEAR_AGREEMENT_TOL: f64 = 1e-3;
 
-/// Measured (debug build, 8 modes): at dt = 1 ms tips 5.5e-3 / 3.8e-3, roll 4.4e-3; at
-/// 0.25 ms 1.3e-3 / 9.8e-4 / 3.4e-3; at 0.1 ms 7.3e-4 / 6.6e-4 / 3.2e-3 (roll stops
-/// converging: a modelling difference between the two models in roll, also with the frame's
-/// roll locked, 2.2e-3; not found yet). 4 and 16 mm at 1 ms: 5.4e-3 / 3.6e-3 / 5.1e-3 and
-/// 4.9e-3 / 3.9e-3 / 8.1e-3.
+/// rapier's output step 1 ms (issue 13) with 10 substeps: its symplectic Euler is first
+/// order (measured, 1 mm bump, tips / roll: 1 substep 5.6e-3 3.7e-3 / 1.6e-3, 4 substeps
+/// 1.4e-3 8.8e-4 / 5.8e-4, 10 substeps 5.1e-4 3.5e-4 / 3.8e-4; the model's own nonlinearity
+/// at 10 substeps: 4 mm 4.9e-4 7.4e-4 / 1.2e-3, 16 mm 1.8e-3 2.5e-3 / 4.2e-3).
+const LINEAR_CHECK_SUBSTEPS: usize = 10;
+
 #[test]
-#[ignore = "roll differs from the linear reference by 3.2e-3 of its peak at dt -> 0 (open)"]
 fn rapier_agrees_with_the_linear_reference_on_a_small_bump() {
-    let e = linear_vs_rapier(1e-3, 1e-4, Some(DEFAULT_BOOM_MODES));
+    let e = linear_vs_rapier(1e-3, LINEAR_CHECK_SUBSTEPS, Some(DEFAULT_BOOM_MODES));
     eprintln!(
         "tip_left {:.2e}, tip_right {:.2e}, roll {:.2e}",
         e[0], e[1], e[2]

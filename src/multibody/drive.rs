@@ -32,6 +32,8 @@ pub struct DriveOptions {
     pub world: WorldOptions,
     /// Duration, s.
     pub duration: f64,
+    /// rapier and boom steps per output step (`world.dt` is the output step).
+    pub substeps: usize,
 }
 
 impl DriveOptions {
@@ -49,6 +51,7 @@ impl DriveOptions {
                 dampers_off: false,
             },
             duration: 5.0,
+            substeps: 1,
         }
     }
 
@@ -57,6 +60,14 @@ impl DriveOptions {
         let src = "command line";
         crate::model::check_dt(src, "--dt", self.world.dt)?;
         crate::model::check_duration(src, "--duration", self.duration)?;
+        if self.substeps < 1 {
+            return Err(InputError::invalid(
+                src,
+                "--substeps",
+                self.substeps,
+                "must be >= 1",
+            ));
+        }
         let v = self.world.speed;
         if !(v.is_finite() && v > 0.0) {
             return Err(InputError::invalid(
@@ -242,7 +253,9 @@ pub fn run_layout(
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<DriveResult, Error> {
     options.validate()?;
-    let mut world = DriveWorld::new(layout, road, &options.world)?;
+    let mut inner = options.world;
+    inner.dt = options.world.dt / options.substeps as f64;
+    let mut world = DriveWorld::new(layout, road, &inner)?;
     let steps = (options.duration / options.world.dt).round() as usize;
     let nozzle_y = nozzle_positions(layout);
     let mut samples = Vec::with_capacity(steps + 1);
@@ -251,7 +264,11 @@ pub fn run_layout(
     samples.push(world.sample());
     nozzles.push(nozzle_row(&world));
     for k in 0..steps {
-        samples.push(world.step()?);
+        let mut sample = world.step()?;
+        for _ in 1..options.substeps {
+            sample = world.step()?;
+        }
+        samples.push(sample);
         nozzles.push(nozzle_row(&world));
         if k % 256 == 0 {
             progress(k, steps);

@@ -30,7 +30,7 @@
 //!   point mass removed at the mount) and less `b2^T S^-1 b2` of roll inertia, plus the known
 //!   force `-b1^T y` and moment `-sigma b2^T y`. The removed point mass would also lighten
 //!   the frame fore-aft and sideways, where the booms are rigid: that share is given back as
-//!   the force `dm (a - n (n . a))` with the mount's acceleration of the previous step (a lag
+//!   the inertia force `-dm (a - n (n . a))` with the mount's acceleration of the previous step (a lag
 //!   on a correction of order 1e-3 of the pitch and roll inertia).
 //!
 //! rapier integrates (symplectic Euler, one substep). The booms are then stepped with the
@@ -556,7 +556,7 @@ impl DriveWorld {
             if two_way {
                 let known = boom_force + dm * g * nf_z.z;
                 let horizontal = a_prev - nf_z * nf_z.dot(a_prev);
-                fr.add_force_at_point(nf_z * known + horizontal * dm, mount, false);
+                fr.add_force_at_point(nf_z * known - horizontal * dm, mount, false);
                 fr.add_torque(nf_x * boom_moment, false);
             }
         }

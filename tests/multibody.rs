@@ -190,9 +190,10 @@ fn modal_booms_match_full_fe() {
 /// Issue 13: with every damper off the total energy stays within 0.5 % over 10 s.
 const ENERGY_TOL: f64 = 5e-3;
 
-/// The energy error of the coupled scheme is first order in dt (measured: 2.6 % at 1 ms,
-/// 0.79 % at 0.25 ms over 10 s: the issue's bound is NOT met at the default step); the bound
-/// is checked at this step, where the first-order error is about 0.3 %.
+/// The energy error is first order in rapier's step and oscillates (symplectic Euler keeps a
+/// nearby energy, not this one): measured largest |E - E0| / E0 over 10 s 2.8e-2 at 1 ms,
+/// 7.2e-3 at 0.25 ms, 3.2e-3 at 0.1 ms. The issue's bound is NOT met at the default 1 ms;
+/// it is checked at this step.
 const ENERGY_DT_S: f64 = 1e-4;
 
 fn energy_drift(dt: f64, seconds: f64) -> (f64, f64) {

@@ -390,3 +390,28 @@ fn rapier_agrees_with_the_linear_reference_on_a_small_bump() {
         assert!(v < LINEAR_AGREEMENT_TOL, "{e:?}");
     }
 }
+
+/// The nozzle at y = 0 is the mount itself: the same arithmetic as `frame_z`.
+const NOZZLE_MOUNT_TOL_M: f64 = 1e-12;
+
+#[test]
+fn nozzles_move_with_the_frame_and_mirror_on_a_symmetric_road() {
+    let mut o = DriveOptions::defaults();
+    o.duration = 2.0;
+    o.layout.boom_modes = Some(DEFAULT_BOOM_MODES);
+    let r = block(BlockSide::Both, &o);
+    assert_eq!(r.nozzle_y.len(), 25);
+    let centre = r.nozzle_y.iter().position(|&y| y == 0.0).unwrap();
+    let scale = peak(r.samples.iter().map(|s| s.tip_abs[0]));
+    for (s, row) in r.samples.iter().zip(&r.nozzles) {
+        assert!(
+            (row[centre] - s.frame_z).abs() < NOZZLE_MOUNT_TOL_M,
+            "{}",
+            s.t
+        );
+        for k in 0..row.len() / 2 {
+            let (a, b) = (row[k], row[row.len() - 1 - k]);
+            assert!((a - b).abs() <= MIRROR_TOL * scale, "{}: {a} {b}", s.t);
+        }
+    }
+}

@@ -260,7 +260,7 @@ pub fn run_layout(
     let nozzle_y = nozzle_positions(layout);
     let mut samples = Vec::with_capacity(steps + 1);
     let mut nozzles = Vec::with_capacity(steps + 1);
-    let nozzle_row = |w: &DriveWorld| nozzle_y.iter().map(|&y| w.axis_displacement(y)).collect();
+    let nozzle_row = |w: &DriveWorld| w.axis_displacements(&nozzle_y);
     samples.push(world.sample());
     nozzles.push(nozzle_row(&world));
     for k in 0..steps {

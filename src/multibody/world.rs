@@ -593,22 +593,30 @@ impl DriveWorld {
         Ok(sample)
     }
 
-    /// Vertical position of the boom axis at lateral `y` (m, world at rest), from static
-    /// equilibrium: the frame's rigid motion plus the elastic deflection (Hermite shape
-    /// functions) outside the centre section.
-    pub fn axis_displacement(&self, y: f64) -> f64 {
+    /// Vertical displacement of the boom axis at each lateral `y` (m, world at rest) from
+    /// static equilibrium: the frame's exact rigid motion plus the elastic deflection
+    /// (Hermite shape functions of the element holding the point) outside the centre section,
+    /// which moves rigidly with the frame.
+    pub fn axis_displacements(&self, ys: &[f64]) -> Vec<f64> {
         let pose = self.body(self.frame).position();
         let (nf_z, _) = self.frame_axes();
-        let rigid = pose.transform_point(Vector::new(0.0, y, 0.0)).z - self.mount0.z;
         let yr = self.boom.root_offset();
-        if y.abs() < yr {
-            return rigid;
-        }
-        let (i, _sigma) = if y > 0.0 { (0, 1.0) } else { (1, -1.0) };
-        let s = (y.abs() - yr).min(self.boom.length());
-        let u = self.boom.deflection(&self.booms[i]);
+        let u = [
+            self.boom.deflection(&self.booms[0]),
+            self.boom.deflection(&self.booms[1]),
+        ];
         let u0 = self.boom.deflection(&self.boom.static_state(1.0));
-        rigid + nf_z.z * self.boom.deflection_at(&u, s) - self.boom.deflection_at(&u0, s)
+        ys.iter()
+            .map(|&y| {
+                let rigid = pose.transform_point(Vector::new(0.0, y, 0.0)).z - self.mount0.z;
+                if y.abs() < yr {
+                    return rigid;
+                }
+                let i = if y > 0.0 { 0 } else { 1 };
+                let s = (y.abs() - yr).min(self.boom.length());
+                rigid + nf_z.z * self.boom.deflection_at(&u[i], s) - self.boom.deflection_at(&u0, s)
+            })
+            .collect()
     }
 
     /// The current sample.

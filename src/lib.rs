@@ -39,6 +39,7 @@ pub mod grid;
 pub mod lti;
 pub mod metrics;
 pub mod model;
+pub mod multibody;
 pub mod output;
 #[cfg(any(test, feature = "testing"))]
 pub mod reference;
@@ -46,5 +47,6 @@ pub mod reference;
 pub mod report;
 pub mod run;
 pub mod sweep;
+pub mod terrain;
 
 pub use error::{Error, InputError, NumericalError, Result};

@@ -23,6 +23,7 @@ fn main() -> ExitCode {
         Command::Modes(args) => commands::modes::execute(args),
         Command::Obstacle(args) => commands::obstacle::execute(args),
         Command::Deposit(args) => commands::deposit::execute(args),
+        Command::Drive(args) => commands::drive::execute(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

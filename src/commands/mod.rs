@@ -4,6 +4,7 @@
 
 pub mod compare;
 pub mod deposit;
+pub mod drive;
 pub mod identify_damping;
 pub mod modes;
 pub mod obstacle;

@@ -2,6 +2,7 @@
 
 mod file;
 mod load;
+mod multibody;
 mod param;
 mod validated;
 
@@ -9,5 +10,6 @@ pub use file::*;
 pub use load::{
     load_model, parse_model, DEFAULT_MODEL_TOML, DEFAULT_MODEL_TYPE_B_TOML, MODEL_FILE_LIMIT_BYTES,
 };
+pub use multibody::Multibody;
 pub use param::Param;
 pub use validated::*;

@@ -10,6 +10,7 @@ mod fe;
 mod hardening;
 mod metrics;
 mod model;
+mod multibody;
 #[cfg(feature = "report")]
 mod report;
 mod support;

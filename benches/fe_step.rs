@@ -64,7 +64,11 @@ fn fe_step(c: &mut Criterion) {
         let boom = boom(elements);
         let systems: [(&str, LinearDynamics, f64); 2] = [
             ("one_way", one_way_system(&boom), 10.0),
-            ("coupled", coupled_system(&boom, &parameters).0, 4800.0),
+            (
+                "coupled",
+                coupled_system(&boom, &parameters).unwrap().0,
+                4800.0,
+            ),
         ];
         for (coupling, system, scale) in systems {
             for (integrator, p) in [

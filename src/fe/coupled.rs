@@ -10,7 +10,13 @@
 //!
 //! - boom: `M w'' + C w' + K w + r_M y2'' = 0` (the one-way equation with `y2''` unknown);
 //! - root: `(m2 + 2 rho A L) y2'' + sum_booms r_M^T w'' + c2 (y2' - y1') + k2 (y2 - y1) = 0`;
-//! - axle: `m1 y1'' + c1 y1' + k1 y1 + c2 (y1' - y2') + k2 (y1 - y2) = F(t)`.
+//! - axle: `m_a y1'' + c1 y1' + k1 y1 + c2 (y1' - y2') + k2 (y1 - y2) = F(t)`.
+//!
+//! Mass bookkeeping (PHYSICS.md): the paper's m1 is the front axle's share of the whole
+//! sprayer, booms and suspension included, so the axle's own mass is
+//! `m_a = m1 - m2 - 2 rho A L` and the chain's total is m1, the mass the paper's eq. (1) puts
+//! behind the same force. (Before this was fixed the axle carried m1 and the chain
+//! `m1 + m2 + 2 rho A L`: the booms and m2 counted twice.)
 //!
 //! The boom damping acts on the relative deflection, as in the one-way model. DOF order:
 //! left boom, right boom, `y2`, `y1`; the booms are banded and the `y2` row is dense, so
@@ -20,6 +26,31 @@ use super::boom::DampedBoom;
 use super::linalg::SymmetricProfile;
 use super::system::LinearDynamics;
 use crate::closed_form::CascadeParameters;
+use crate::error::InputError;
+
+/// The coupled axle's own mass `m1 - m2 - 2 rho A L`, kg; an error naming the fields when the
+/// boom frame and booms would outweigh the front axle's share.
+pub fn coupled_axle_mass(
+    boom: &DampedBoom,
+    parameters: &CascadeParameters,
+) -> Result<f64, InputError> {
+    let booms = 2.0 * boom.beam.total_mass();
+    let m = parameters.axle_mass - parameters.root_mass - booms;
+    if m > 0.0 {
+        Ok(m)
+    } else {
+        Err(InputError::invalid(
+            "model",
+            "sprayer.front_axle_mass_kg",
+            parameters.axle_mass,
+            format!(
+                "the coupled model's axle is m1 - m2 - 2 rho A L = {m:.3} kg: m1 must exceed the \
+                 boom frame m2 = {} kg plus both booms {booms:.3} kg, which it already carries",
+                parameters.root_mass
+            ),
+        ))
+    }
+}
 
 /// Indices of the coupled system's outputs.
 #[derive(Debug, Clone, Copy)]
@@ -34,11 +65,13 @@ pub struct CoupledLayout {
     pub axle: usize,
 }
 
-/// The coupled system, input `s = F(t)` (N) on the axle.
+/// The coupled system, input `s = F(t)` (N) on the axle; an error when the axle's own mass
+/// ([`coupled_axle_mass`]) is not positive.
 pub fn coupled_system(
     boom: &DampedBoom,
     parameters: &CascadeParameters,
-) -> (LinearDynamics, CoupledLayout) {
+) -> Result<(LinearDynamics, CoupledLayout), InputError> {
+    let axle_mass = coupled_axle_mass(boom, parameters)?;
     let nb = boom.beam.mesh.dofs();
     let root = 2 * nb;
     let axle = root + 1;
@@ -72,7 +105,7 @@ pub fn coupled_system(
     }
     let p = parameters;
     mass.add(root, root, p.root_mass + 2.0 * boom.beam.total_mass());
-    mass.add(axle, axle, p.axle_mass);
+    mass.add(axle, axle, axle_mass);
     stiffness.add(root, root, p.suspension_stiffness);
     stiffness.add(axle, axle, p.axle_stiffness + p.suspension_stiffness);
     stiffness.add(axle, root, -p.suspension_stiffness);
@@ -81,7 +114,7 @@ pub fn coupled_system(
     damping.add(axle, root, -p.suspension_damping);
     let mut load = vec![0.0; n];
     load[axle] = 1.0;
-    (
+    Ok((
         LinearDynamics {
             mass,
             damping,
@@ -94,5 +127,5 @@ pub fn coupled_system(
             root,
             axle,
         },
-    )
+    ))
 }

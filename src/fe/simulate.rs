@@ -241,7 +241,7 @@ fn coupled(
         )
         .into());
     };
-    let (system, layout) = coupled_system(boom, parameters);
+    let (system, layout) = coupled_system(boom, parameters)?;
     let dofs = system.dofs();
     let watch = [layout.tip, layout.root, layout.axle];
     let mut out = [

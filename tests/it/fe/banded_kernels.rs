@@ -52,6 +52,6 @@ fn banded_kernels_match_profile_kernels() {
         NewmarkParameters::hht(-0.1).unwrap(),
     ] {
         compare(one_way_system(&boom), p, 10.0);
-        compare(coupled_system(&boom, &parameters).0, p, 4800.0);
+        compare(coupled_system(&boom, &parameters).unwrap().0, p, 4800.0);
     }
 }

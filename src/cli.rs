@@ -52,6 +52,9 @@ pub enum ExcitationKind {
     Rapier,
     /// The rapier front-axle dynamic tyre force itself (passes through the tyre twice).
     RapierTyreForce,
+    /// The paper's eq. (6) reading `Y1 = Z + Y0`: the pulse plus the block's own height on the
+    /// axle for 0 <= t < t0, the axle motion (steps included) driving the suspension.
+    PaperY0,
 }
 
 /// `boomdyn sweep`: lists on the command line extend those of the sweep file.
@@ -361,9 +364,12 @@ impl RunArgs {
             MethodArg::Both => Method::Both,
         };
         r.fe = self.fe_request();
+        if self.excitation == ExcitationKind::PaperY0 {
+            r.excitation = ExcitationRequest::PaperY0;
+        }
         boomdyn::run::validate_request(&r)?;
         let rapier_input = match self.excitation {
-            ExcitationKind::Pulse => None,
+            ExcitationKind::Pulse | ExcitationKind::PaperY0 => None,
             ExcitationKind::Rapier => Some(RapierInput::RoadEquivalent),
             ExcitationKind::RapierTyreForce => Some(RapierInput::TyreForce),
         };

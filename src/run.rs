@@ -26,6 +26,10 @@ pub enum ExcitationRequest {
         /// Explicit amplitude F0, N.
         force: Option<f64>,
     },
+    /// The paper's eq. (6) reading: the pulse at the run's speed (the model's F0) plus the
+    /// block's own displacement `Y0 = h` on the axle for `0 <= t < t0`
+    /// ([`Cascade::block_displacement_response`]); closed form only.
+    PaperY0,
     /// A front-axle force record (`t,force`).
     ForceRecord {
         /// Where it was read from.
@@ -157,6 +161,17 @@ pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
             ));
         }
     }
+    if matches!(request.excitation, ExcitationRequest::PaperY0)
+        && request.method != Method::ClosedForm
+    {
+        return Err(InputError::invalid(
+            src,
+            "method",
+            "fe",
+            "the eq. (6) reading prescribes the axle's displacement step; the FE models are \
+             driven by the axle force only (use the closed-form method)",
+        ));
+    }
     let max_elements = crate::fe::boom::MAX_ELEMENTS;
     if !(1..=max_elements).contains(&request.fe.elements) {
         return Err(InputError::invalid(
@@ -205,10 +220,10 @@ pub fn build_excitation(
     request: &RunRequest,
 ) -> Result<(Excitation, ExcitationSummary), Error> {
     Ok(match &request.excitation {
-        ExcitationRequest::Pulse { force } => {
-            let amplitude = match force {
-                Some(f) => *f,
-                None => model.pulse_force_at(request.speed)?,
+        ExcitationRequest::Pulse { .. } | ExcitationRequest::PaperY0 => {
+            let amplitude = match request.excitation {
+                ExcitationRequest::Pulse { force: Some(f) } => f,
+                _ => model.pulse_force_at(request.speed)?,
             };
             let pulse = RectangularPulse {
                 amplitude,
@@ -217,7 +232,10 @@ pub fn build_excitation(
             (
                 Excitation::Pulse(pulse),
                 ExcitationSummary {
-                    kind: "pulse".into(),
+                    kind: match request.excitation {
+                        ExcitationRequest::PaperY0 => "paper_y0".into(),
+                        _ => "pulse".into(),
+                    },
                     speed_kmh: Some(request.speed / KMH_TO_M_PER_S),
                     pulse_force_n: Some(pulse.amplitude),
                     pulse_duration_s: Some(pulse.duration),
@@ -270,12 +288,20 @@ pub fn run(model: &Model, request: &RunRequest) -> Result<RunResult, Error> {
     let (excitation, excitation_summary) = build_excitation(model, request)?;
     let parameters = CascadeParameters::from_model(model, request.modes)?;
     let cascade = Cascade::new(parameters);
-    let response = cascade.respond(
+    let mut response = cascade.respond(
         &excitation,
         request.dt,
         request.steps(),
         PulseEvaluation::Recursion,
     )?;
+    if let (ExcitationRequest::PaperY0, Excitation::Pulse(p)) = (&request.excitation, &excitation) {
+        response.add(&cascade.block_displacement_response(
+            model.obstacle.height,
+            p.duration,
+            request.dt,
+            request.steps(),
+        )?);
+    }
     let closed_form = summarise(&response);
     let fe = match request.method {
         Method::ClosedForm => None,

@@ -310,3 +310,102 @@ fn base_driven_system(modes: &[CantileverMode]) -> LinearSystem {
     d[OUT_ROOT_ACC] = 1.0;
     LinearSystem { a, b, c, d }
 }
+
+impl Cascade {
+    /// The paper's eq. (6) reading of the axle: `Y1 = Z + Y0`, with the block's own
+    /// displacement `Y0 = h` on `0 <= t < t0` added to the axle (eq. (7) drops it, and so does
+    /// the force-driven stage 1). This returns the part of the response due to `Y0` alone; the
+    /// full eq. (6) response is this plus the pulse response ([`Cascade::respond`]).
+    ///
+    /// Stage 2 sees the axle motion `y1 = Z + Y0` including the steps: `m2 y2'' + c2 (y2' -
+    /// y1') + k2 (y2 - y1) = 0` with `y1` jumping by `+h` at 0 and `-h` at `t0`. The root
+    /// height `y2` is continuous; the damper's impulse `c2 h` makes `y2'` jump by `c2 h / m2`,
+    /// and that impulse in `y2''` makes each boom mode's rate jump by `-eta_i c2 h / m2`. So
+    /// the step at 0 is the free response from `z2 = y2 - y1 = -h`, `z2' = c2 h / m2`,
+    /// `q_i' = -eta_i c2 h / m2` (the axle states `Z, Z'` untouched), with `h` added to the
+    /// reported `y1`, `y2` and absolute tip; the step at `t0` subtracts the same response
+    /// shifted by `t0` (exactly, also off the grid). The sampled `y2''` omits the impulse.
+    pub fn block_displacement_response(
+        &self,
+        height: f64,
+        duration: f64,
+        dt: f64,
+        steps: usize,
+    ) -> Result<CascadeResponse, NumericalError> {
+        let p = &self.parameters;
+        let sys = &self.force_system;
+        let n = sys.states();
+        let mut x0 = DVector::zeros(n);
+        let kick = p.suspension_damping * height / p.root_mass;
+        x0[2] = -height;
+        x0[3] = kick;
+        for (i, m) in p.modes.iter().enumerate() {
+            x0[5 + 2 * i] = -m.participation * kick;
+        }
+        let phi = sys.propagator(dt).phi;
+        // S(t) for t = k dt >= 0: the step's outputs (h added where the axle is counted)
+        let step_outputs = |x: &DVector<f64>| {
+            let mut y = sys.output(x, 0.0);
+            for row in [OUT_Y1, OUT_Y2, OUT_TIP_ABS] {
+                y[row] += height;
+            }
+            y
+        };
+        let mut rows: Vec<DVector<f64>> = Vec::with_capacity(steps + 1);
+        let mut x = x0.clone();
+        for _ in 0..=steps {
+            rows.push(step_outputs(&x));
+            x = &phi * &x;
+        }
+        // minus S(t - t0) for t >= t0
+        let first = (duration / dt).round();
+        let first = if (duration - first * dt).abs() <= crate::lti::GRID_SNAP_TOLERANCE * dt {
+            first as usize
+        } else {
+            (duration / dt).ceil() as usize
+        };
+        if first <= steps {
+            let lag = first as f64 * dt - duration;
+            let mut x = if lag > 0.0 {
+                &sys.propagator(lag).phi * &x0
+            } else {
+                x0.clone()
+            };
+            for row in rows.iter_mut().skip(first) {
+                *row -= step_outputs(&x);
+                x = &phi * &x;
+            }
+        }
+        if let Some(k) = rows.iter().position(|r| r.iter().any(|v| !v.is_finite())) {
+            return Err(NumericalError::Diverged {
+                time: k as f64 * dt,
+                step: k,
+                detail: "non-finite response to the block's displacement".into(),
+            });
+        }
+        let col = |i: usize| rows.iter().map(|y| y[i]).collect::<Vec<f64>>();
+        Ok(CascadeResponse {
+            time: (0..=steps).map(|k| k as f64 * dt).collect(),
+            input: vec![0.0; steps + 1],
+            y1: Some(col(OUT_Y1)),
+            y2: col(OUT_Y2),
+            root_acceleration: col(OUT_ROOT_ACC),
+            tip_rel: col(OUT_TIP_REL),
+            tip_abs: col(OUT_TIP_ABS),
+        })
+    }
+}
+
+impl CascadeResponse {
+    /// Adds `other` sample by sample (same grid; superposition of two linear responses).
+    pub fn add(&mut self, other: &CascadeResponse) {
+        let sum = |a: &mut Vec<f64>, b: &[f64]| a.iter_mut().zip(b).for_each(|(x, y)| *x += y);
+        if let (Some(a), Some(b)) = (self.y1.as_mut(), other.y1.as_ref()) {
+            sum(a, b);
+        }
+        sum(&mut self.y2, &other.y2);
+        sum(&mut self.root_acceleration, &other.root_acceleration);
+        sum(&mut self.tip_rel, &other.tip_rel);
+        sum(&mut self.tip_abs, &other.tip_abs);
+    }
+}

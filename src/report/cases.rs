@@ -25,6 +25,39 @@ pub enum Drive {
     Pulse,
     /// The rapier chassis crossing the obstacle (road-equivalent axle force).
     Rapier,
+    /// The paper's eq. (6) reading: the pulse plus the block's height on the axle for
+    /// `0 <= t < t0` (closed form only).
+    PaperY0,
+}
+
+impl Drive {
+    /// The run request's excitation for this drive.
+    pub fn excitation(self) -> ExcitationRequest {
+        match self {
+            Drive::Pulse => ExcitationRequest::Pulse { force: None },
+            Drive::Rapier => ExcitationRequest::Rapier {
+                input: RapierInput::RoadEquivalent,
+            },
+            Drive::PaperY0 => ExcitationRequest::PaperY0,
+        }
+    }
+}
+
+/// The closed-form response of one case with `modes` modes, as `boomdyn run`, on the
+/// report's grid.
+pub fn closed_form_case(
+    model: &Model,
+    speed: f64,
+    drive: Drive,
+    modes: usize,
+) -> Result<CascadeResponse, Error> {
+    let mut request = RunRequest::defaults(model)?;
+    request.speed = speed;
+    request.modes = modes;
+    request.dt = DT;
+    request.duration = DURATION;
+    request.excitation = drive.excitation();
+    Ok(run::run(model, &request)?.closed_form)
 }
 
 /// The paper's pulse for a model at a speed (m/s).
@@ -84,13 +117,7 @@ pub fn run_both_at(
     request.duration = DURATION;
     request.method = Method::Both;
     request.fe = fe;
-    if drive == Drive::Rapier {
-        request.excitation = ExcitationRequest::Rapier {
-            input: RapierInput::RoadEquivalent,
-        };
-    } else {
-        request.excitation = ExcitationRequest::Pulse { force: None };
-    }
+    request.excitation = drive.excitation();
     let RunResult {
         closed_form, fe, ..
     } = run::run(model, &request)?;

@@ -28,6 +28,8 @@ pub struct Findings {
     pub length_peaks_one_mode: Vec<(f64, Option<f64>, Option<f64>, f64)>,
     /// Per section: (name, measured decay rate 1/s, metrics, z w1 1/s).
     pub section: Vec<(String, f64, TipMetrics, f64)>,
+    /// Per section: standard error of the measured decay rate, 1/s.
+    pub section_rate_errors: Vec<f64>,
     /// Per m2: (m2, up, down).
     pub root_mass: Vec<(f64, f64, f64)>,
     /// Largest |y1| at 4 km/h, m.
@@ -42,6 +44,8 @@ pub struct Findings {
     pub wheel_radius: Vec<(f64, f64, f64)>,
     /// Per speed, rapier: (speed, CF 1 mode, CF 10 modes, FE, largest |y1| m).
     pub rapier: Vec<(f64, TipMetrics, TipMetrics, TipMetrics, f64)>,
+    /// Per speed, eq. (6) pulse + Y0: (speed, CF 1 mode, CF 10 modes, largest |y1| m).
+    pub paper_y0: Vec<(f64, TipMetrics, TipMetrics, f64)>,
 }
 
 fn metrics_row(label: String, m: &TipMetrics) -> Vec<String> {
@@ -92,40 +96,45 @@ pub fn speed(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
         boom1.damping_ratio * boom1.angular_frequency,
     ];
     let mut plots = Vec::new();
-    for drive in [Drive::Pulse, Drive::Rapier] {
+    for drive in [Drive::Pulse, Drive::PaperY0, Drive::Rapier] {
         let mut series = Vec::new();
         for (color, v) in SPEEDS_KMH.into_iter().enumerate() {
             let speed = v * KMH_TO_M_PER_S;
-            let (cf1, _) = cases::run_both(model, speed, drive, 1, FeRequest::default())?;
-            let (cf, fe) = cases::run_both(model, speed, drive, MANY_MODES, FeRequest::default())?;
             let name = match drive {
                 Drive::Pulse => "pulse",
+                Drive::PaperY0 => "eq. (6) pulse + Y0",
                 Drive::Rapier => "rapier",
             };
+            let cf1 = cases::closed_form_case(model, speed, drive, 1)?;
             let m1 = TipMetrics::of(&cf1.time, &cf1.tip_abs);
+            let y1_peak = largest_abs(cf1.y1.as_deref().unwrap_or(&[]));
+            let (cf, fe) = if drive == Drive::PaperY0 {
+                (
+                    cases::closed_form_case(model, speed, drive, MANY_MODES)?,
+                    None,
+                )
+            } else {
+                let (cf, fe) =
+                    cases::run_both(model, speed, drive, MANY_MODES, FeRequest::default())?;
+                (cf, Some(fe))
+            };
             let m10 = TipMetrics::of(&cf.time, &cf.tip_abs);
-            let mfe = TipMetrics::of(&fe.time, &fe.tip_abs);
-            match drive {
-                Drive::Pulse => {
+            let mfe = fe.as_ref().map(|fe| TipMetrics::of(&fe.time, &fe.tip_abs));
+            match (drive, mfe) {
+                (Drive::Pulse, Some(mfe)) => {
                     findings.speed.push((v, m1));
                     findings.speed_converged.push((v, m10, mfe));
-                    let y1 = cf1.y1.as_deref().unwrap_or(&[]);
                     if v == SPEEDS_KMH[0] {
-                        findings.axle_peak_4kmh = largest_abs(y1);
+                        findings.axle_peak_4kmh = y1_peak;
                     }
                     findings
                         .pulse_impulses
                         .push(model.pulse_force_at(speed)? * model.pulse_duration_at(speed));
                 }
-                Drive::Rapier => {
-                    findings.rapier.push((
-                        v,
-                        m1,
-                        m10,
-                        mfe,
-                        largest_abs(cf1.y1.as_deref().unwrap_or(&[])),
-                    ));
+                (Drive::Rapier, Some(mfe)) => {
+                    findings.rapier.push((v, m1, m10, mfe, y1_peak));
                 }
+                _ => findings.paper_y0.push((v, m1, m10, y1_peak)),
             }
             table.row(metrics_row(
                 format!("{v} km/h, {name}, closed form, 1 mode"),
@@ -135,10 +144,12 @@ pub fn speed(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
                 format!("{v} km/h, {name}, closed form, {MANY_MODES} modes"),
                 &m10,
             ));
-            table.row(metrics_row(
-                format!("{v} km/h, {name}, FE, 40 elements"),
-                &mfe,
-            ));
+            if let Some(mfe) = &mfe {
+                table.row(metrics_row(
+                    format!("{v} km/h, {name}, FE, 40 elements"),
+                    mfe,
+                ));
+            }
             series.push(Series {
                 label: format!("{v} km/h, closed form, {MANY_MODES} modes"),
                 x: cf.time.clone(),
@@ -146,17 +157,30 @@ pub fn speed(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
                 dashed: false,
                 color,
             });
-            series.push(Series {
-                label: format!("{v} km/h, FE"),
-                x: fe.time.clone(),
-                y: fe.tip_abs.clone(),
-                dashed: true,
-                color,
-            });
+            match &fe {
+                Some(fe) => series.push(Series {
+                    label: format!("{v} km/h, FE"),
+                    x: fe.time.clone(),
+                    y: fe.tip_abs.clone(),
+                    dashed: true,
+                    color,
+                }),
+                None => series.push(Series {
+                    label: format!("{v} km/h, closed form, 1 mode"),
+                    x: cf1.time.clone(),
+                    y: cf1.tip_abs.clone(),
+                    dashed: true,
+                    color,
+                }),
+            }
         }
         let (file, what) = match drive {
-            Drive::Pulse => ("speed.svg", "paper's pulse"),
-            Drive::Rapier => ("speed_rapier.svg", "rapier crossing"),
+            Drive::Pulse => ("speed.svg", "paper's pulse, t = 0 at the block's edge"),
+            Drive::PaperY0 => (
+                "speed_paper_y0.svg",
+                "eq. (6) pulse + Y0, t = 0 at the block's edge",
+            ),
+            Drive::Rapier => ("speed_rapier.svg", "rapier crossing, t = 0 at first touch"),
         };
         plots.push((
             file.to_string(),
@@ -168,6 +192,12 @@ pub fn speed(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
             },
         ));
     }
+    let lead = first_touch_lead(model);
+    let leads = SPEEDS_KMH
+        .iter()
+        .map(|v| format!("{:.3}", lead / (v * KMH_TO_M_PER_S)))
+        .collect::<Vec<_>>()
+        .join(" / ");
     Ok(Section {
         markdown: format!(
             "## Speed (paper Figure 12)\n\nTwo excitations: the paper's pulse (F0 = 4800, \
@@ -176,11 +206,36 @@ pub fn speed(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
              `boomdyn obstacle`). Tip displacement is absolute (root + deflection), from static \
              equilibrium. FE: 40 elements, Newmark, dt = 1 ms, one-way, Rayleigh 0.12 at modes \
              1 and 2 (the `boomdyn run` defaults); closed form at 0.12 on every mode.\n\n\
-             ![speed study, pulse](speed.svg)\n\n![speed study, rapier](speed_rapier.svg)\n\n{}\n",
-            table.render()
+             A third reading, `--excitation paper-y0`, is the paper's own eq. (6), `Y1 = Z + Y0`: \
+             the pulse response plus the block's height h = {h} m on the axle for 0 <= t < t0 \
+             (eq. (7) drops Y0, and so does the force-driven stage 1). The axle motion with its \
+             two steps drives the suspension, `m2 y2'' + c2 (y2' - y1') + k2 (y2 - y1) = 0`: \
+             the root does not jump, but the damper's impulse c2 h kicks its velocity by \
+             c2 h / m2 (and each boom mode's rate by -eta_i c2 h / m2). Closed form only: the FE \
+             models are driven by the axle force (FE column not run; the dashed curves are the \
+             1-mode closed form).\n\n\
+             Time origins: the pulse and eq. (6) start at t = 0 when the wheel reaches the \
+             block's edge; the rapier crossing's t = 0 is the first touch of the tyre circle \
+             (statically compressed) with the edge, {lead:.3} m before it, that is {leads} s \
+             earlier at 4/6/8 km/h. The plots are separate and not aligned: subtract those \
+             times from the rapier's to compare with the pulse's.\n\n\
+             ![speed study, pulse](speed.svg)\n\n\
+             ![speed study, eq. (6)](speed_paper_y0.svg)\n\n\
+             ![speed study, rapier](speed_rapier.svg)\n\n{}\n",
+            table.render(),
+            h = model.obstacle.height,
         ),
         plots,
     })
+}
+
+/// Distance from the rapier crossing's first touch (t = 0) to the block's edge, m: the tyre
+/// circle of radius R, its hub at R less the static deflection m1 g / k1, meets the edge's
+/// corner at height h `sqrt(R^2 - (R - d0 - h)^2)` ahead of the hub.
+pub fn first_touch_lead(model: &Model) -> f64 {
+    let r = model.chassis.wheel_radius;
+    let d0 = model.sprayer.front_axle_mass * crate::model::GRAVITY / model.sprayer.tyre_stiffness;
+    (r * r - (r - d0 - model.obstacle.height).powi(2)).sqrt()
 }
 
 /// Adds a case's closed-form tip (solid) and FE tip (dashed) in one colour.
@@ -223,6 +278,18 @@ fn first_two_peaks(t: &[f64], x: &[f64]) -> (Option<f64>, Option<f64>) {
     )
 }
 
+/// The length the length study also runs with Rayleigh damping, m (mode 3 near the
+/// suspension frequency).
+pub const RAYLEIGH_SHOWN_AT_M: f64 = 8.0;
+
+/// The report's FE set-up with modal damping (the closed form's per-mode ratios).
+fn modal_fe() -> FeRequest {
+    FeRequest {
+        damping: crate::fe::DampingModel::Modal,
+        ..FeRequest::default()
+    }
+}
+
 /// Length study: seven one-side lengths at 6 km/h, type A.
 pub fn length(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
     let e = cases::paper_pulse(model, 6.0 * KMH_TO_M_PER_S)?;
@@ -236,6 +303,7 @@ pub fn length(model: &Model, findings: &mut Findings) -> Result<Section, Error> 
     ]);
     let mut table = MdTable::new(&header);
     let mut series = Vec::new();
+    let mut rayleigh_note = String::new();
     let opt_m4 = |p: Option<f64>| p.map_or_else(|| "-".to_string(), m4);
     for l in LENGTHS_M {
         let m = cases::variant(model, |m| m.boom.length = l);
@@ -244,8 +312,40 @@ pub fn length(model: &Model, findings: &mut Findings) -> Result<Section, Error> 
             6.0 * KMH_TO_M_PER_S,
             Drive::Pulse,
             MANY_MODES,
-            FeRequest::default(),
+            modal_fe(),
         )?;
+        if l == RAYLEIGH_SHOWN_AT_M {
+            let (_, ray) = cases::run_both(
+                &m,
+                6.0 * KMH_TO_M_PER_S,
+                Drive::Pulse,
+                MANY_MODES,
+                FeRequest::default(),
+            )?;
+            let (a, b, c) = (
+                TipMetrics::of(&r.time, &r.tip_abs),
+                TipMetrics::of(&fe.time, &fe.tip_abs),
+                TipMetrics::of(&ray.time, &ray.tip_abs),
+            );
+            let z3 = ray
+                .report
+                .modes
+                .get(2)
+                .map_or(f64::NAN, |m| m.damping_ratio);
+            rayleigh_note = format!(
+                "\n\nThe FE curves use modal damping (0.12 on every mode, as the closed form). \
+                 With the `boomdyn run` default, Rayleigh fitted to 0.12 at modes 1 and 2, mode 3 \
+                 gets z = {z3:.2}; at L = {l} m, where mode 3 sits near the suspension frequency, \
+                 the FE tip up / down is then {} / {} m against {} / {} m with modal damping and \
+                 {} / {} m for the closed form.",
+                m4(c.up.0),
+                m4(c.down.0),
+                m4(b.up.0),
+                m4(b.down.0),
+                m4(a.up.0),
+                m4(a.down.0)
+            );
+        }
         let r1 = cases::closed_form(&m, &e, 1)?;
         let tfe = TipMetrics::of(&fe.time, &fe.tip_abs);
         let tm = TipMetrics::of(&r.time, &r.tip_abs);
@@ -279,7 +379,8 @@ pub fn length(model: &Model, findings: &mut Findings) -> Result<Section, Error> 
             "## Boom length (paper Figure 13)\n\nType A section, 6 km/h, closed form with \
              {MANY_MODES} modes (solid curves and metrics), FE (dashed), and 1 mode as the \
              paper (peaks column). The static self-weight sag rho A g L^4 / (8 E I) is listed \
-             apart: the dynamics are about static equilibrium.\n\n![length study](length.svg)\n\n{}\n",
+             apart: the dynamics are about static equilibrium.{rayleigh_note}\n\n\
+             ![length study](length.svg)\n\n{}\n",
             table.render()
         ),
         plots: vec![("length.svg".into(), plot)],
@@ -287,8 +388,9 @@ pub fn length(model: &Model, findings: &mut Findings) -> Result<Section, Error> 
 }
 
 /// Decay rate (1/s) of the relative tip motion: least-squares slope of ln|extremum| over
-/// its peaks and valleys (prominence above 2 % of the largest |x|).
-fn decay_rate(t: &[f64], x: &[f64]) -> f64 {
+/// its peaks and valleys (prominence above 2 % of the largest |x|), with the slope's standard
+/// error `sqrt(sum r^2 / (n - 2) / Sxx)` (the scatter of the extrema about the fitted line).
+fn decay_rate(t: &[f64], x: &[f64]) -> (f64, f64) {
     let pts: Vec<(f64, f64)> = crate::metrics::find_extrema(t, x, 0.02 * largest_abs(x))
         .iter()
         .map(|e| (e.time, e.value.abs().ln()))
@@ -299,7 +401,12 @@ fn decay_rate(t: &[f64], x: &[f64]) -> f64 {
     let (sxy, sxx) = pts.iter().fold((0.0, 0.0), |(a, b), p| {
         (a + (p.0 - mx) * (p.1 - my), b + (p.0 - mx).powi(2))
     });
-    -sxy / sxx
+    let slope = sxy / sxx;
+    let residuals: f64 = pts
+        .iter()
+        .map(|p| (p.1 - my - slope * (p.0 - mx)).powi(2))
+        .sum();
+    (-slope, (residuals / (n - 2.0) / sxx).sqrt())
 }
 
 /// Section study: type A vs type B at 5 m, 6 km/h.
@@ -309,7 +416,7 @@ pub fn section(model: &Model, findings: &mut Findings) -> Result<Section, Error>
     header.extend([
         "FE up / down (m)",
         "f1 (Hz)",
-        "decay rate (1/s)",
+        "decay rate +- s.e. (1/s)",
         "FE decay rate (1/s)",
     ]);
     let mut table = MdTable::new(&header);
@@ -323,9 +430,9 @@ pub fn section(model: &Model, findings: &mut Findings) -> Result<Section, Error>
             FeRequest::default(),
         )?;
         let tfe = TipMetrics::of(&fe.time, &fe.tip_abs);
-        let fe_rate = decay_rate(&fe.time, &fe.tip_rel);
+        let (fe_rate, _) = decay_rate(&fe.time, &fe.tip_rel);
         let tm = TipMetrics::of(&r.time, &r.tip_abs);
-        let rate = decay_rate(&r.time, &r.tip_rel);
+        let (rate, rate_error) = decay_rate(&r.time, &r.tip_rel);
         let name = format!("type {}", m.boom.section_name);
         let mode1 = crate::closed_form::cantilever_modes(
             &m.boom.section,
@@ -340,11 +447,12 @@ pub fn section(model: &Model, findings: &mut Findings) -> Result<Section, Error>
             tm,
             mode1.damping_ratio * mode1.angular_frequency,
         ));
+        findings.section_rate_errors.push(rate_error);
         let mut row = metrics_row(name.clone(), &tm);
         row.extend([
             format!("{} / {}", m4(tfe.up.0), m4(tfe.down.0)),
             format!("{f1:.4}"),
-            format!("{rate:.3}"),
+            format!("{rate:.3} +- {rate_error:.3}"),
             format!("{fe_rate:.3}"),
         ]);
         table.row(row);
@@ -361,8 +469,9 @@ pub fn section(model: &Model, findings: &mut Findings) -> Result<Section, Error>
         markdown: format!(
             "## Cross-section (paper Figure 14)\n\nL = 5 m, 6 km/h, closed form with \
              {MANY_MODES} modes (solid) and FE (dashed), both at the same modal damping ratio. The decay rate is the \
-             least-squares slope of ln|extremum| of the tip deflection relative to the root: \
-             for one dominant mode it is z w1.\n\n![section study](section.svg)\n\n{}\n",
+             least-squares slope of ln|extremum| of the tip deflection relative to the root, \
+             with its standard error (the extrema's scatter about the line): for one \
+             dominant mode it is z w1.\n\n![section study](section.svg)\n\n{}\n",
             table.render()
         ),
         plots: vec![("section.svg".into(), plot)],
@@ -425,9 +534,9 @@ pub fn wheel_radius(model: &Model, findings: &mut Findings) -> Result<Section, E
     let speed = 6.0 * KMH_TO_M_PER_S;
     let mut table = MdTable::new(&[
         "wheel radius (m)",
-        "front peak (N)",
         "first lobe peak (N)",
         "first lobe impulse (N s)",
+        "landing peak (N)",
         "airborne (s)",
         "tip up / down, closed form 10 modes (m)",
         "tip up / down, FE (m)",
@@ -445,9 +554,9 @@ pub fn wheel_radius(model: &Model, findings: &mut Findings) -> Result<Section, E
         findings.wheel_radius.push((r, f.peak_force_n, a.up.0));
         table.row(vec![
             format!("{r}"),
-            format!("{:.0}", f.peak_force_n),
             format!("{:.0}", f.first_lobe_peak_n),
             format!("{:.1}", f.impulse_n_s),
+            format!("{:.0}", f.peak_force_n),
             format!("{:.3}", f.airborne_s),
             format!("{} / {}", m4(a.up.0), m4(a.down.0)),
             format!("{} / {}", m4(b.up.0), m4(b.down.0)),
@@ -476,7 +585,16 @@ pub fn wheel_radius(model: &Model, findings: &mut Findings) -> Result<Section, E
             "## Sensitivity to the wheel radius (rapier)\n\nThe paper does not report the \
              wheel geometry; the model assumes R = 0.45 m. 6 km/h. A rigid circle meets the \
              block's edge sqrt(2 R h - h^2) before it, so the climb is longer and gentler for \
-             larger wheels; after it the axle flies and lands.\n\n\
+             larger wheels; after it the axle flies and lands. The headline figures are the \
+             first lobe's peak and impulse (the climb); the landing peak, the largest force of \
+             the run, is a short spike set by how the tyre's damper acts at touch-down (a \
+             modelling detail, not a property of the crossing) and is kept in the table only. \
+             Modelling choices that these figures rest on, not measured: the tyre is one \
+             radial spring-damper on the enveloping circle (a distributed radial-spring tyre \
+             would spread the edge's contact; not run here); the forward-speed lock holds the \
+             speed whatever the climb costs, so it absorbs the edge force's longitudinal \
+             impulse instead of slowing the sprayer; and the centre of mass sits at axle height \
+             (not reported), which keeps that longitudinal force from pitching the body.\n\n\
              ![wheel radius](wheel_radius.svg)\n\n{}\n",
             table.render()
         ),

@@ -187,18 +187,81 @@ pub fn solvers_and_coupling(model: &Model) -> Result<Section, Error> {
         ]);
     }
     let boom_mass = 2.0 * model.boom.section.mass_per_length() * model.boom.length;
+    let mut r = MdTable::new(&[
+        "m2 (kg)",
+        "one-way, m2 + booms: tip up / down (m)",
+        "coupled: tip up / down (m)",
+        "coupled / one-way (booms in m2) peak",
+    ]);
+    for m2 in COUPLING_ROOT_MASSES_KG {
+        let (one, two) = coupled_and_one_way_with_booms(model, m2)?;
+        let peak = |m: &TipMetrics| m.up.0.max(-m.down.0);
+        r.row(vec![
+            format!("{m2}"),
+            format!("{} / {}", m4(one.up.0), m4(one.down.0)),
+            format!("{} / {}", m4(two.up.0), m4(two.down.0)),
+            format!("{:.3}", peak(&two) / peak(&one)),
+        ]);
+    }
     Ok(Section {
         markdown: format!(
             "## Verification: integrators\n\nOne-way FE, 40 elements, Rayleigh 0.12 at modes 1 \
              and 2, 4 km/h pulse.\n\n{}\n\n## Coupled against one-way\n\nThe coupled model \
              solves axle, suspension and both booms as one system: the booms' {:.1} kg (against \
-             m2 = {} kg) load the suspension, which the paper's one-way cascade ignores. FE, \
-             40 elements per boom, Newmark, dt = 1 ms.\n\n{}\n",
+             m2 = {} kg) load the suspension, which the paper's one-way cascade ignores. Mass \
+             bookkeeping: the paper's m1 is the front axle's share of the whole sprayer, booms \
+             and m2 included, so the coupled axle's own mass is m1 - m2 - 2 rho A L and the \
+             chain's total is m1. FE, 40 elements per boom, Newmark, dt = 1 ms, paper's pulse \
+             at 4/6/8 km/h.\n\n{}\n\n\
+             Most of the coupled model's lower tip is the booms' mass that the one-way model \
+             leaves out of m2, not an absorber effect. The fair one-way comparison puts the \
+             booms in m2 (m2 + 2 rho A L): across m2 the ratio below is what coupling itself \
+             does. 4 km/h pulse, FE, 40 elements, Newmark, dt = 1 ms, modal damping 0.12 on \
+             every mode (checked against an exact modal coupled system by \
+             tests/it/report/coupling_ratio.rs).\n\n{}\n",
             t.render(),
             boom_mass,
             model.suspension.fixed_end_mass,
-            c.render()
+            c.render(),
+            r.render()
         ),
         plots: vec![],
     })
+}
+
+/// Fixed-end masses of the coupled-against-one-way (booms in m2) comparison, kg.
+pub const COUPLING_ROOT_MASSES_KG: [f64; 5] = [25.0, 50.0, 100.0, 200.0, 400.0];
+
+/// The one-way model with the booms' mass in m2 (`m2 + 2 rho A L`) and the coupled model with
+/// m2 (axle `m1 - m2 - 2 rho A L`), tip metrics, at 4 km/h under the paper's pulse: FE, 40
+/// elements, Newmark, dt = 1 ms, modal damping (the closed form's per-mode ratios).
+pub fn coupled_and_one_way_with_booms(
+    model: &Model,
+    root_mass_kg: f64,
+) -> Result<(TipMetrics, TipMetrics), Error> {
+    let speed = 4.0 * KMH_TO_M_PER_S;
+    let booms = 2.0 * model.boom.section.mass_per_length() * model.boom.length;
+    let modal = DampingModel::Modal;
+    let one_way_model = cases::variant(model, |m| {
+        m.suspension.fixed_end_mass = root_mass_kg + booms;
+    });
+    let coupled_model = cases::variant(model, |m| m.suspension.fixed_end_mass = root_mass_kg);
+    let (_, one) = cases::run_both(
+        &one_way_model,
+        speed,
+        Drive::Pulse,
+        1,
+        cases::fe_request(Solver::Newmark, Coupling::OneWay, modal),
+    )?;
+    let (_, two) = cases::run_both(
+        &coupled_model,
+        speed,
+        Drive::Pulse,
+        1,
+        cases::fe_request(Solver::Newmark, Coupling::Coupled, modal),
+    )?;
+    Ok((
+        TipMetrics::of(&one.time, &one.tip_abs),
+        TipMetrics::of(&two.time, &two.tip_abs),
+    ))
 }

@@ -3,4 +3,5 @@
 mod cantilever_modes;
 mod cantilever_roots;
 mod cascade_exact;
+mod paper_y0;
 mod sdof_closed_form;

@@ -178,11 +178,21 @@ pub fn claims(f: &Findings, static_sag_a: f64) -> String {
                 holds(falls(&p6)),
                 holds(falls(&pr))
             ),
-            "in a linear model the free periods are the natural periods of axle, suspension and \
-             boom, none of which depends on speed; the speed only changes the input's duration, \
-             hence which components dominate the tip, and the dominant period moves with that \
-             mix, not steadily"
-                .into(),
+            format!(
+                "in a linear model the free periods are the natural periods of axle, \
+                 suspension and boom, none of which depends on speed; the speed changes only \
+                 the input's duration and so the mix of components at the tip. From 4 to 8 km/h \
+                 the dominant period changes by {} (eq. (7), eq. (6), rapier): small and of \
+                 either sign except where the dominant component switches",
+                [&p7, &p6, &pr]
+                    .iter()
+                    .map(|p| match (p[0], p[2]) {
+                        (Some(a), Some(c)) => format!("{:+.1} %", 100.0 * (c - a) / a),
+                        _ => "-".into(),
+                    })
+                    .collect::<Vec<_>>()
+                    .join(" / ")
+            ),
         ]);
     }
     if !f.length_peaks.is_empty() {

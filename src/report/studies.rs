@@ -200,7 +200,7 @@ pub fn speed(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
         .join(" / ");
     Ok(Section {
         markdown: format!(
-            "## Speed (paper Figure 12)\n\nTwo excitations: the paper's pulse (F0 = 4800, \
+            "## Speed (paper Figure 12)\n\nThree excitations: the paper's pulse (F0 = 4800, \
              5200, 6320 N for t0 = 0.1 m / speed) and the rapier chassis crossing the 0.1 x \
              0.1 m block (its road-equivalent front-axle force F_dyn + k1 y1 + c1 y1', see \
              `boomdyn obstacle`). Tip displacement is absolute (root + deflection), from static \

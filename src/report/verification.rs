@@ -213,10 +213,10 @@ pub fn solvers_and_coupling(model: &Model) -> Result<Section, Error> {
              and m2 included, so the coupled axle's own mass is m1 - m2 - 2 rho A L and the \
              chain's total is m1. FE, 40 elements per boom, Newmark, dt = 1 ms, paper's pulse \
              at 4/6/8 km/h.\n\n{}\n\n\
-             Most of the coupled model's lower tip is the booms' mass that the one-way model \
-             leaves out of m2, not an absorber effect. The fair one-way comparison puts the \
-             booms in m2 (m2 + 2 rho A L): across m2 the ratio below is what coupling itself \
-             does. 4 km/h pulse, FE, 40 elements, Newmark, dt = 1 ms, modal damping 0.12 on \
+             Part of the coupled model's lower tip is the booms' mass that the one-way model \
+             leaves out of m2. The fair one-way comparison puts the booms in m2 (m2 + 2 rho A \
+             L): the ratio below, per m2, is what the coupling itself does (the suspension's \
+             feedback on the axle and the booms' elastic inertia on the root). 4 km/h pulse, FE, 40 elements, Newmark, dt = 1 ms, modal damping 0.12 on \
              every mode (checked against an exact modal coupled system by \
              tests/it/report/coupling_ratio.rs).\n\n{}\n",
             t.render(),

@@ -245,3 +245,19 @@ fn speed_outside_the_pulse_table() {
         &["--speed", "> 0"],
     );
 }
+
+#[test]
+fn paper_y0_runs_the_closed_form_and_refuses_fe() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = boomdyn(
+        &["run", "--excitation", "paper-y0", "--format", "json"],
+        dir.path(),
+    );
+    let v = crate::support::success_json(&out);
+    assert_eq!(v["excitation"]["kind"], "paper_y0");
+    assert_bad_input(
+        &["run", "--excitation", "paper-y0", "--method", "fe"],
+        &[],
+        &["--method", "eq. (6)", "closed-form"],
+    );
+}

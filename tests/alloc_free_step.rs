@@ -81,7 +81,7 @@ fn fe_newmark_and_hht_steps_do_not_allocate() {
     ] {
         for (system, scale) in [
             (one_way_system(&boom), 10.0),
-            (coupled_system(&boom, &parameters).0, 4800.0),
+            (coupled_system(&boom, &parameters).unwrap().0, 4800.0),
         ] {
             let mut stepper = NewmarkStepper::new(system, p, 1e-3, 0.0).unwrap();
             assert!(stepper.uses_banded_kernels());

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use boomdyn::chassis::CrossingConfig;
-use boomdyn::excitation::PiecewiseLinear;
+use boomdyn::excitation::{PiecewiseLinear, RecordStart};
 use boomdyn::fe::{Coupling, DampingModel, FeRequest, FrequencyTable, MassKind, Solver};
 use boomdyn::model::{Model, KMH_TO_M_PER_S};
 use boomdyn::run::{ExcitationRequest, Method, RapierInput, RunRequest};
@@ -132,9 +132,27 @@ pub struct ValidateArgs {
     /// Model file (TOML); default: the embedded SWAN3WP-500, type A section.
     #[arg(long, value_name = "FILE")]
     pub model: Option<PathBuf>,
-    /// Folder for REPORT.md and the plots.
-    #[arg(long, value_name = "DIR", default_value = "validation")]
-    pub out: PathBuf,
+    /// Folder for REPORT.md and the plots; default `validation` (the committed report), which
+    /// only the default model may write: with --model, --out is required.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+impl ValidateArgs {
+    /// The output folder: `--out`, or the committed `validation/` for the default model.
+    pub fn out_dir(&self) -> Result<PathBuf, InputError> {
+        match (&self.out, &self.model) {
+            (Some(out), _) => Ok(out.clone()),
+            (None, None) => Ok(PathBuf::from("validation")),
+            (None, Some(model)) => Err(InputError::invalid(
+                "command line",
+                "--model",
+                model.display().to_string(),
+                "the committed validation/ folder holds the default model's report: give --out \
+                 for another model's",
+            )),
+        }
+    }
 }
 
 /// Which models `run` solves.
@@ -278,9 +296,10 @@ pub struct RunArgs {
     /// FE time integrator.
     #[arg(long, value_enum, default_value_t = SolverArg::Newmark)]
     pub solver: SolverArg,
-    /// HHT alpha, in [-1/3, 0] (with --solver hht).
-    #[arg(long, value_name = "ALPHA", default_value_t = boomdyn::fe::newmark::DEFAULT_HHT_ALPHA, allow_negative_numbers = true)]
-    pub hht_alpha: f64,
+    /// HHT alpha, in [-1/3, 0]; default -0.1. Only with --solver hht: given with another
+    /// solver it is refused (exit 2), since no other solver has it.
+    #[arg(long, value_name = "ALPHA", allow_negative_numbers = true)]
+    pub hht_alpha: Option<f64>,
     /// FE elements per boom.
     #[arg(long, value_name = "N", default_value_t = boomdyn::fe::DEFAULT_ELEMENTS)]
     pub elements: usize,
@@ -291,16 +310,66 @@ pub struct RunArgs {
     #[arg(long, value_enum, default_value_t = DampingArg::Rayleigh)]
     pub damping: DampingArg,
     /// The two modes a Rayleigh fit matches, e.g. `1,2`.
-    #[arg(long, value_name = "I,J", value_delimiter = ',', num_args = 2, default_values_t = [1, 2])]
+    #[arg(long, value_name = "I,J", value_delimiter = ',', default_values_t = [1, 2])]
     pub rayleigh_modes: Vec<usize>,
     /// FE mass matrix.
     #[arg(long, value_enum, default_value_t = MassArg::Consistent)]
     pub mass: MassArg,
+    /// Time axis of a --force or --base-motion record: as written, or shifted so that its first
+    /// sample is at t = 0 (logger timestamps). A record that starts after the simulated window
+    /// is refused (exit 2).
+    #[arg(long, value_enum, default_value_t = RecordStartArg::AsIs)]
+    pub record_start: RecordStartArg,
+}
+
+/// Where a record's time axis starts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum RecordStartArg {
+    /// Times as written in the file.
+    AsIs,
+    /// Shifted so that the first sample is at t = 0.
+    Zero,
+}
+
+impl RecordStartArg {
+    fn start(self) -> RecordStart {
+        match self {
+            RecordStartArg::AsIs => RecordStart::AsIs,
+            RecordStartArg::Zero => RecordStart::Zero,
+        }
+    }
+}
+
+/// Reads a record and sets its time axis as `start` says.
+fn read_record(
+    path: &std::path::Path,
+    column: &str,
+    start: RecordStartArg,
+) -> Result<PiecewiseLinear, InputError> {
+    PiecewiseLinear::read_csv(path, column)?
+        .with_start(start.start())
+        .map_err(|e| InputError::invalid(path.display().to_string(), "t", "", e.to_string()))
 }
 
 impl RunArgs {
-    fn fe_request(&self) -> FeRequest {
-        FeRequest {
+    fn fe_request(&self) -> Result<FeRequest, InputError> {
+        if self.rayleigh_modes.len() != 2 {
+            return Err(InputError::invalid(
+                "command line",
+                "--rayleigh-modes",
+                format!("{:?}", self.rayleigh_modes),
+                "two mode indices, e.g. `1,2`",
+            ));
+        }
+        if let (Some(alpha), false) = (self.hht_alpha, self.solver == SolverArg::Hht) {
+            return Err(InputError::invalid(
+                "command line",
+                "--hht-alpha",
+                alpha,
+                "only the hht solver has alpha: add --solver hht or drop --hht-alpha",
+            ));
+        }
+        Ok(FeRequest {
             elements: self.elements,
             mass_kind: self.mass.kind(),
             damping: match self.damping {
@@ -313,7 +382,9 @@ impl RunArgs {
             solver: match self.solver {
                 SolverArg::Newmark => Solver::Newmark,
                 SolverArg::Hht => Solver::Hht {
-                    alpha: self.hht_alpha,
+                    alpha: self
+                        .hht_alpha
+                        .unwrap_or(boomdyn::fe::newmark::DEFAULT_HHT_ALPHA),
                 },
                 SolverArg::Diffsol => Solver::diffsol(),
                 SolverArg::Modal => Solver::Modal,
@@ -322,7 +393,7 @@ impl RunArgs {
                 CouplingArg::OneWay => Coupling::OneWay,
                 CouplingArg::Coupled => Coupling::Coupled,
             },
-        }
+        })
     }
 
     /// The validated run request, with the model's defaults where an option is absent.
@@ -342,12 +413,12 @@ impl RunArgs {
         }
         r.excitation = if let Some(path) = &self.force {
             ExcitationRequest::ForceRecord {
-                record: PiecewiseLinear::read_csv(path, "force")?,
+                record: read_record(path, "force", self.record_start)?,
                 path: path.clone(),
             }
         } else if let Some(path) = &self.base_motion {
             ExcitationRequest::BaseAcceleration {
-                record: PiecewiseLinear::read_csv(path, "accel")?,
+                record: read_record(path, "accel", self.record_start)?,
                 path: path.clone(),
             }
         } else {
@@ -360,7 +431,7 @@ impl RunArgs {
             MethodArg::Fe => Method::Fe,
             MethodArg::Both => Method::Both,
         };
-        r.fe = self.fe_request();
+        r.fe = self.fe_request()?;
         boomdyn::run::validate_request(&r)?;
         let rapier_input = match self.excitation {
             ExcitationKind::Pulse => None,
@@ -391,12 +462,23 @@ pub struct CompareArgs {
     /// Number of cantilever modes kept; default: the model's.
     #[arg(long, value_name = "N")]
     pub modes: Option<usize>,
+    /// Simulation output step, s; default: the model's (0.001).
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub dt: Option<f64>,
+    /// Time axis of the measured record: as written, or shifted to start at t = 0.
+    #[arg(long, value_enum, default_value_t = RecordStartArg::AsIs)]
+    pub record_start: RecordStartArg,
     /// Output format on stdout.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
 }
 
 impl CompareArgs {
+    /// The measured record, with its time axis as --record-start says.
+    pub fn measured(&self) -> Result<PiecewiseLinear, InputError> {
+        read_record(&self.measured, "tip", self.record_start)
+    }
+
     /// The validated run request: the model's pulse at the speed, over the measured span.
     pub fn request(&self, model: &Model, measured_end: f64) -> Result<RunRequest, InputError> {
         let mut r = RunRequest::defaults(model)?;
@@ -415,6 +497,20 @@ impl CompareArgs {
             ));
         }
         r.duration = measured_end;
+        if let Some(dt) = self.dt {
+            r.dt = dt;
+        }
+        if let Err(rule) = boomdyn::run::check_memory(&r, boomdyn::run::COMPARE_BYTES_PER_SAMPLE) {
+            return Err(InputError::invalid(
+                self.measured.display().to_string(),
+                "t",
+                measured_end,
+                format!(
+                    "the simulation covers the measured span: {rule} (use a larger --dt or a \
+                     shorter record)"
+                ),
+            ));
+        }
         boomdyn::run::validate_request(&r)?;
         Ok(r)
     }

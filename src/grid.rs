@@ -10,6 +10,10 @@ use crate::error::InputError;
 /// Largest number of output samples accepted (keeps a mistyped dt from filling the disk).
 pub const MAX_SAMPLES: usize = 50_000_000;
 
+/// Memory a command-line run may take, bytes (2 GiB): requests whose histories would need
+/// more are refused before they start, naming the memory they would need.
+pub const MEMORY_BUDGET_BYTES: u64 = 2 << 30;
+
 /// Fraction of a step by which `duration / dt` may exceed a whole number and still count as it.
 const WHOLE_STEP_SLACK: f64 = 1e-9;
 

@@ -14,9 +14,11 @@ use crate::closed_form::{Cascade, CascadeParameters, CascadeResponse, PulseEvalu
 use crate::error::{Error, InputError};
 use crate::excitation::{Excitation, PiecewiseLinear, RectangularPulse};
 use crate::fe::{FeRequest, FeResponse};
-use crate::grid::TimeGrid;
+use crate::grid::{TimeGrid, MEMORY_BUDGET_BYTES};
 use crate::model::{self, Model, KMH_TO_M_PER_S};
-use crate::output::{ExcitationSummary, MethodSummary, Methods, ModeSummary, Summary, Table};
+use crate::output::{
+    ExcitationSummary, MethodSummary, Methods, ModeSummary, Summary, Table, TableView,
+};
 
 /// The excitation a run asks for.
 #[derive(Debug, Clone)]
@@ -133,11 +135,103 @@ impl RunRequest {
     }
 }
 
-/// Checks the request's numbers against the rules (named by CLI option).
+/// Memory of the closed-form response per output sample, bytes: time, input, y1, y2, tip_rel
+/// and tip_abs, one `f64` each.
+pub const CLOSED_FORM_BYTES_PER_SAMPLE: u64 = 6 * 8;
+
+/// Memory of the FE response per output sample, bytes: its time, tip_abs, tip_rel, y1, y2 and
+/// the watched degrees of freedom while stepping (three), one `f64` each.
+pub const FE_BYTES_PER_SAMPLE: u64 = 8 * 8;
+
+/// Extra memory per sample of `compare`: the measured record aligned onto the grid (time,
+/// simulated, measured), bytes.
+pub const COMPARE_BYTES_PER_SAMPLE: u64 = 3 * 8;
+
+/// Checks that the request's histories (plus `extra_bytes_per_sample` of the caller's) fit in
+/// [`MEMORY_BUDGET_BYTES`]; the error is the rule broken, with the memory needed.
+pub fn check_memory(request: &RunRequest, extra_bytes_per_sample: u64) -> Result<(), String> {
+    let samples = (request.duration / request.dt).ceil() + 1.0;
+    let per_sample = CLOSED_FORM_BYTES_PER_SAMPLE
+        + extra_bytes_per_sample
+        + match request.method {
+            Method::ClosedForm => 0,
+            Method::Fe | Method::Both => FE_BYTES_PER_SAMPLE,
+        };
+    let needed = samples * per_sample as f64;
+    if needed.is_nan() || needed > MEMORY_BUDGET_BYTES as f64 {
+        return Err(format!(
+            "duration / dt = {samples:.0} samples of {per_sample} bytes would need {:.0} MiB, \
+             above the {} MiB memory budget",
+            needed / MIB,
+            MEMORY_BUDGET_BYTES as f64 / MIB
+        ));
+    }
+    Ok(())
+}
+
+const MIB: f64 = 1048576.0;
+
+/// Checks the request's numbers against the rules (named by request parameter; the binary
+/// maps them to its flags).
 pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
     let src = crate::error::REQUEST;
     model::check_dt(src, "dt", request.dt)?;
     model::check_duration(src, "duration", request.duration)?;
+    if request.dt > request.duration {
+        return Err(InputError::invalid(
+            src,
+            "dt",
+            request.dt,
+            format!(
+                "the step must not exceed the duration ({} s): the run would end at dt",
+                request.duration
+            ),
+        ));
+    }
+    if let Err(rule) = check_memory(request, 0) {
+        return Err(InputError::invalid(
+            src,
+            "duration",
+            request.duration,
+            format!(
+                "{rule} (at dt = {} s): use a larger dt or a shorter duration",
+                request.dt
+            ),
+        ));
+    }
+    if let ExcitationRequest::ForceRecord { path, record }
+    | ExcitationRequest::BaseAcceleration { path, record } = &request.excitation
+    {
+        record
+            .check_overlap(request.grid().end_time())
+            .map_err(|e| {
+                InputError::invalid(
+                    path.display().to_string(),
+                    "t",
+                    record.start_time(),
+                    e.to_string(),
+                )
+            })?;
+    }
+    if request.method != Method::ClosedForm && request.fe.coupling == crate::fe::Coupling::Coupled {
+        if request.fe.solver == crate::fe::Solver::Modal {
+            return Err(InputError::invalid(
+                src,
+                "solver",
+                "modal",
+                "modal superposition runs the one-way boom only (coupling one-way)",
+            ));
+        }
+        if let ExcitationRequest::BaseAcceleration { .. } = request.excitation {
+            return Err(InputError::invalid(
+                src,
+                "coupling",
+                "coupled",
+                "a base-motion record prescribes the root's motion: it drives the one-way \
+                 model only (coupling one-way)",
+            ));
+        }
+    }
     model::check_modes(src, "modes", request.modes)?;
     if !(request.speed.is_finite() && request.speed > 0.0) {
         return Err(InputError::invalid(
@@ -197,6 +291,67 @@ pub struct RunResult {
     pub method: Method,
     /// The summary.
     pub summary: Summary,
+    /// Warnings on the result (a coarse output step), for the user to read.
+    pub warnings: Vec<String>,
+}
+
+/// Fewest output samples per period of a stage for its motion to count as resolved: the FE
+/// step guard's rule ([`crate::fe::guards::MIN_STEPS_PER_PERIOD`]).
+pub const MIN_SAMPLES_PER_PERIOD: f64 = crate::fe::guards::MIN_STEPS_PER_PERIOD;
+
+/// Fewest output samples per period below which a stage cannot be represented at all
+/// (Nyquist: two samples a period).
+pub const NYQUIST_SAMPLES_PER_PERIOD: f64 = 2.0;
+
+/// The closed form is exact at its samples, but a stage sampled fewer than
+/// [`MIN_SAMPLES_PER_PERIOD`] times a period has its peaks missed: a warning for each such
+/// stage (axle, suspension, every retained mode). The axle, the suspension and the first boom
+/// mode carry the response: below [`NYQUIST_SAMPLES_PER_PERIOD`] for one of them the run is
+/// refused.
+pub fn sampling_warnings(
+    parameters: &CascadeParameters,
+    dt: f64,
+) -> Result<Vec<String>, InputError> {
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let mut stages = vec![
+        (
+            "front axle on its tyres".to_string(),
+            (parameters.axle_stiffness / parameters.axle_mass).sqrt() / two_pi,
+            true,
+        ),
+        (
+            "boom root on its suspension".to_string(),
+            (parameters.suspension_stiffness / parameters.root_mass).sqrt() / two_pi,
+            true,
+        ),
+    ];
+    for (i, m) in parameters.modes.iter().enumerate() {
+        stages.push((format!("boom mode {}", m.index), m.frequency_hz(), i == 0));
+    }
+    let mut out = Vec::new();
+    for (name, f, carries) in stages {
+        let samples = 1.0 / (f * dt);
+        if carries && samples < NYQUIST_SAMPLES_PER_PERIOD {
+            return Err(InputError::invalid(
+                crate::error::REQUEST,
+                "dt",
+                dt,
+                format!(
+                    "{samples:.2} samples per period of the {name} ({f:.3} Hz), fewer than \
+                     {NYQUIST_SAMPLES_PER_PERIOD}: the output cannot represent it (at most \
+                     {:.3e} s)",
+                    1.0 / (NYQUIST_SAMPLES_PER_PERIOD * f)
+                ),
+            ));
+        }
+        if samples < MIN_SAMPLES_PER_PERIOD {
+            out.push(format!(
+                "dt = {dt} s gives {samples:.1} samples per period of the {name} ({f:.3} Hz), \
+                 fewer than {MIN_SAMPLES_PER_PERIOD}: its peaks are missed"
+            ));
+        }
+    }
+    Ok(out)
 }
 
 /// The excitation and its summary entry for a request.
@@ -269,6 +424,7 @@ pub fn run(model: &Model, request: &RunRequest) -> Result<RunResult, Error> {
     validate_request(request)?;
     let (excitation, excitation_summary) = build_excitation(model, request)?;
     let parameters = CascadeParameters::from_model(model, request.modes)?;
+    let warnings = sampling_warnings(&parameters, request.dt)?;
     let cascade = Cascade::new(parameters);
     let response = cascade.respond(
         &excitation,
@@ -290,7 +446,10 @@ pub fn run(model: &Model, request: &RunRequest) -> Result<RunResult, Error> {
         )?),
     };
     let comparison = match (&fe, request.method) {
-        (Some(f), Method::Both) => Some(crate::metrics::agreement(&response.tip_abs, &f.tip_abs)),
+        (Some(f), Method::Both) => Some(
+            crate::metrics::response_agreement(&response.tip_abs, &f.tip_abs)
+                .expect("the FE response is sampled on the closed form's grid"),
+        ),
         _ => None,
     };
     let summary = Summary {
@@ -332,6 +491,7 @@ pub fn run(model: &Model, request: &RunRequest) -> Result<RunResult, Error> {
         fe,
         method: request.method,
         summary,
+        warnings,
     })
 }
 
@@ -344,27 +504,38 @@ pub fn summarise(r: &CascadeResponse) -> MethodSummary {
 /// method run; with `Method::Both`, each method's columns with its suffix (`y1_closed_form`,
 /// ..., `tip_abs_fe`).
 pub fn timeseries_table(result: &RunResult) -> Table {
+    timeseries_view(result).to_table()
+}
+
+/// [`timeseries_table`] borrowed from the result, to write without copying.
+pub fn timeseries_view(result: &RunResult) -> TableView<'_> {
     let r = &result.closed_form;
-    let mut t = Table::new();
-    t.push("t", r.time.clone());
+    let mut t = TableView::new();
+    t.push("t", &r.time);
     let input_name = if r.y1.is_some() { "force" } else { "accel" };
-    t.push(input_name, r.input.clone());
-    let mut push_method =
-        |suffix: &str, y1: &Option<Vec<f64>>, y2: &[f64], rel: &[f64], abs: &[f64]| {
-            if let Some(y1) = y1 {
-                t.push(format!("y1{suffix}"), y1.clone());
-            }
-            t.push(format!("y2{suffix}"), y2.to_vec());
-            t.push(format!("tip_rel{suffix}"), rel.to_vec());
-            t.push(format!("tip_abs{suffix}"), abs.to_vec());
-        };
-    match (result.method, &result.fe) {
-        (Method::Fe, Some(f)) => push_method("", &f.y1, &f.y2, &f.tip_rel, &f.tip_abs),
-        (Method::Both, Some(f)) => {
-            push_method("_closed_form", &r.y1, &r.y2, &r.tip_rel, &r.tip_abs);
-            push_method("_fe", &f.y1, &f.y2, &f.tip_rel, &f.tip_abs);
+    t.push(input_name, &r.input);
+    fn push_method<'a>(
+        t: &mut TableView<'a>,
+        suffix: &str,
+        y1: &'a Option<Vec<f64>>,
+        y2: &'a [f64],
+        rel: &'a [f64],
+        abs: &'a [f64],
+    ) {
+        if let Some(y1) = y1 {
+            t.push(format!("y1{suffix}"), y1);
         }
-        _ => push_method("", &r.y1, &r.y2, &r.tip_rel, &r.tip_abs),
+        t.push(format!("y2{suffix}"), y2);
+        t.push(format!("tip_rel{suffix}"), rel);
+        t.push(format!("tip_abs{suffix}"), abs);
+    }
+    match (result.method, &result.fe) {
+        (Method::Fe, Some(f)) => push_method(&mut t, "", &f.y1, &f.y2, &f.tip_rel, &f.tip_abs),
+        (Method::Both, Some(f)) => {
+            push_method(&mut t, "_closed_form", &r.y1, &r.y2, &r.tip_rel, &r.tip_abs);
+            push_method(&mut t, "_fe", &f.y1, &f.y2, &f.tip_rel, &f.tip_abs);
+        }
+        _ => push_method(&mut t, "", &r.y1, &r.y2, &r.tip_rel, &r.tip_abs),
     }
     t
 }

@@ -74,6 +74,73 @@ impl CrossingConfig {
     }
 }
 
+/// Fewest steps per period of an axle's bounce for it to count as resolved: the FE step
+/// guard's rule ([`crate::fe::guards::MIN_STEPS_PER_PERIOD`]).
+pub const MIN_STEPS_PER_BOUNCE: f64 = crate::fe::guards::MIN_STEPS_PER_PERIOD;
+
+/// Fewest steps per period of an axle's bounce below which the explicit contact step cannot
+/// follow it at all (it then launches the axle: 28 m at dt = 0.1 s).
+pub const MIN_STABLE_STEPS_PER_BOUNCE: f64 = 2.0;
+
+/// The guard on the rapier step against each axle's bounce on its tyres,
+/// `f = sqrt(k / m) / (2 pi)` with the axle's static load as mass: a warning below
+/// [`MIN_STEPS_PER_BOUNCE`] steps a period, refused below [`MIN_STABLE_STEPS_PER_BOUNCE`]
+/// (and a step longer than the duration is refused).
+pub fn step_warnings(model: &Model, config: &CrossingConfig) -> Result<Vec<String>, InputError> {
+    config.validate()?;
+    let src = crate::error::REQUEST;
+    if config.dt > config.duration {
+        return Err(InputError::invalid(
+            src,
+            "dt",
+            config.dt,
+            format!(
+                "the step must not exceed the duration ({} s): the run would end at dt",
+                config.duration
+            ),
+        ));
+    }
+    let layout = super::MassLayout::from_model(model)?;
+    let g = crate::model::GRAVITY;
+    let mut out = Vec::new();
+    for (name, load, k) in [
+        (
+            "front axle",
+            layout.front_static_load(),
+            model.sprayer.tyre_stiffness,
+        ),
+        (
+            "rear axle",
+            layout.rear_static_load(),
+            model.chassis.rear_tyre_stiffness,
+        ),
+    ] {
+        let f = (k * g / load).sqrt() / (2.0 * std::f64::consts::PI);
+        let steps = 1.0 / (f * config.dt);
+        if steps < MIN_STABLE_STEPS_PER_BOUNCE {
+            return Err(InputError::invalid(
+                src,
+                "dt",
+                config.dt,
+                format!(
+                    "{steps:.2} steps per period of the {name}'s bounce on its tyres ({f:.3} Hz), \
+                     fewer than {MIN_STABLE_STEPS_PER_BOUNCE}: the contact cannot follow it (use \
+                     at most {:.3e} s)",
+                    1.0 / (MIN_STEPS_PER_BOUNCE * f)
+                ),
+            ));
+        }
+        if steps < MIN_STEPS_PER_BOUNCE {
+            out.push(format!(
+                "dt = {} s gives {steps:.1} steps per period of the {name}'s bounce on its tyres \
+                 ({f:.3} Hz), fewer than {MIN_STEPS_PER_BOUNCE}: the forces are poorly resolved",
+                config.dt
+            ));
+        }
+    }
+    Ok(out)
+}
+
 /// Time for the rear wheels to clear the block plus [`SETTLE_TIME`], s.
 pub fn default_duration(model: &Model, speed: f64) -> f64 {
     let r = model.chassis.wheel_radius;

@@ -18,7 +18,7 @@ pub mod terrain;
 pub mod tyre;
 pub mod world;
 
-pub use crossing::{run_crossing, Crossing, CrossingConfig, DEFAULT_DT};
+pub use crossing::{run_crossing, step_warnings, Crossing, CrossingConfig, DEFAULT_DT};
 pub use history::AxleHistory;
 pub use layout::MassLayout;
 pub use summary::{AxleSummary, CrossingSummary};

@@ -127,14 +127,27 @@ impl ChassisWorld {
                 c.rear_tyre_stiffness,
             ),
         ] {
+            if !deflection.is_finite() || !layout.front_static_load().is_finite() {
+                // an overflowing load: the masses are at fault, not the tyre
+                return Err(InputError::invalid(
+                    &model.source,
+                    "sprayer.mass_kg",
+                    model.sprayer.total_mass,
+                    "the static axle loads (mass times gravity, shared by the axles) are not \
+                     finite numbers: the mass is out of range",
+                ));
+            }
             if deflection >= 0.5 * radius {
                 return Err(InputError::invalid(
                     &model.source,
                     field,
                     value,
                     format!(
-                        "the static tyre deflection {deflection:.4} m must stay below half the \
-                         wheel radius chassis.wheel_radius_m = {radius} m"
+                        "the static tyre deflection {deflection:.4} m (the axle's static load from \
+                         sprayer.mass_kg = {} kg over this stiffness) must stay below half the \
+                         wheel radius chassis.wheel_radius_m = {radius} m: the tyre is too soft \
+                         for the load, or the mass too large",
+                        model.sprayer.total_mass
                     ),
                 ));
             }

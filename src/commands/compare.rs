@@ -5,10 +5,13 @@ use boomdyn::Error;
 
 /// Runs the command.
 pub fn execute(args: &CompareArgs) -> Result<(), Error> {
-    let measured = boomdyn::excitation::PiecewiseLinear::read_csv(&args.measured, "tip")?;
+    let measured = args.measured()?;
     let model = boomdyn::model::load_model(args.model.as_deref())?;
     let request = args.request(&model, measured.end_time())?;
     let result = boomdyn::run::run(&model, &request)?;
+    for w in &result.warnings {
+        eprintln!("warning: {w}");
+    }
     let response = &result.closed_form;
     let comparison =
         boomdyn::metrics::compare_with_record(&response.time, &response.tip_abs, &measured)

@@ -227,7 +227,7 @@ fn coupled(
             crate::error::REQUEST,
             "solver",
             "modal",
-            "modal superposition runs the one-way boom only (use --coupling one-way)",
+            "modal superposition runs the one-way boom only (coupling one-way)",
         )
         .into());
     }
@@ -237,7 +237,7 @@ fn coupled(
             "coupling",
             "coupled",
             "a base-motion record prescribes the root's motion: it drives the one-way \
-             model only (use --coupling one-way)",
+             model only (coupling one-way)",
         )
         .into());
     };

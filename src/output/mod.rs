@@ -3,17 +3,19 @@
 //! `obstacle`, and writing them to a folder safely (atomically).
 
 mod crossing;
+mod folder;
 mod metrics_report;
 mod modes;
 mod summary;
 mod text;
 mod timeseries;
-mod write;
 
 pub use crossing::{crossing_table, format_crossing_text};
+pub use folder::{check_folder, write_folder, write_folder_with, write_outputs, FileContents};
 pub use metrics_report::{format_compare_text, format_damping_text, CompareReport, DampingReport};
 pub use modes::format_modes_text;
 pub use summary::*;
 pub use text::format_text;
-pub use timeseries::{write_number, Table, MAX_NUMBER_CHARS, POSITIONAL_MAX, POSITIONAL_MIN};
-pub use write::write_outputs;
+pub use timeseries::{
+    write_number, Table, TableView, MAX_NUMBER_CHARS, POSITIONAL_MAX, POSITIONAL_MIN,
+};

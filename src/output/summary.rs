@@ -109,9 +109,10 @@ pub struct Summary {
     /// The FE model's set-up, modes, damping ratios and step warnings (`--method fe|both`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fe: Option<crate::fe::simulate::FeReport>,
-    /// FE against closed form, of `tip_abs` (`--method both`).
+    /// FE against closed form, of `tip_abs` (`--method both`); a measure a constant
+    /// response does not define is `null`.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub comparison: Option<crate::metrics::Agreement>,
+    pub comparison: Option<crate::metrics::ResponseAgreement>,
     /// Values of the model that are assumptions.
     pub assumptions: Vec<Assumption>,
 }

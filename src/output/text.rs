@@ -3,6 +3,28 @@
 use std::fmt::Write;
 
 use super::{MethodSummary, Summary};
+use crate::fe::{Coupling, Solver};
+
+/// The FE solver in words.
+fn solver_words(s: Solver) -> String {
+    match s {
+        Solver::Newmark => "Newmark average acceleration".into(),
+        Solver::Hht { alpha } => format!("HHT-alpha with alpha = {alpha}"),
+        Solver::Diffsol { rtol } => format!("diffsol ESDIRK34 at rtol {rtol:e}"),
+        Solver::Modal => "modal superposition".into(),
+    }
+}
+
+/// The FE coupling in words.
+fn coupling_words(c: Coupling) -> &'static str {
+    match c {
+        Coupling::OneWay => "one-way coupling",
+        Coupling::Coupled => "coupled",
+    }
+}
+
+/// How the text names a measure a constant response does not define.
+const UNDEFINED: &str = "undefined (constant response)";
 
 fn opt(v: Option<f64>, unit: &str) -> String {
     v.map_or_else(|| "n/a".to_string(), |x| format!("{x:.3} {unit}"))
@@ -79,8 +101,11 @@ pub fn format_text(s: &Summary) -> String {
     if let (Some(fe), Some(report)) = (&s.methods.fe, &s.fe) {
         let r = &report.request;
         let label = format!(
-            "FE ({} elements, {:?}, {:?}, {} DOFs)",
-            r.elements, r.solver, r.coupling, report.dofs
+            "FE ({} elements, {}, {}, {} DOFs)",
+            r.elements,
+            solver_words(r.solver),
+            coupling_words(r.coupling),
+            report.dofs
         );
         method_lines(&mut out, &label, fe);
         let ratios: Vec<String> = report
@@ -96,10 +121,13 @@ pub fn format_text(s: &Summary) -> String {
         let _ = writeln!(out, "    FE modes {}", ratios.join("; "));
     }
     if let Some(c) = &s.comparison {
+        let measure = |v: Option<f64>, f: fn(f64) -> String| v.map_or_else(|| UNDEFINED.into(), f);
         let _ = writeln!(
             out,
-            "  FE vs closed form (tip_abs): correlation {:.7}, max |diff| / peak {:.3e}, peak rel. error {:+.3e}",
-            c.correlation, c.max_abs_diff_over_peak, c.peak_rel_error
+            "  FE vs closed form (tip_abs): correlation {}, max |diff| / peak {}, peak rel. error {}",
+            measure(c.correlation, |x| format!("{x:.7}")),
+            measure(c.max_abs_diff_over_peak, |x| format!("{x:.3e}")),
+            measure(c.peak_rel_error, |x| format!("{x:+.3e}")),
         );
     }
     if !s.assumptions.is_empty() {

@@ -123,3 +123,60 @@ impl Table {
         Ok(())
     }
 }
+
+/// Equally long named numeric columns borrowed from a result: written as CSV row by row
+/// without copying the columns or building the text in memory.
+#[derive(Debug, Clone, Default)]
+pub struct TableView<'a> {
+    names: Vec<String>,
+    columns: Vec<&'a [f64]>,
+}
+
+impl<'a> TableView<'a> {
+    /// An empty view.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds a column.
+    pub fn push(&mut self, name: impl Into<String>, values: &'a [f64]) {
+        if let Some(first) = self.columns.first() {
+            assert_eq!(first.len(), values.len(), "columns must be equally long");
+        }
+        self.names.push(name.into());
+        self.columns.push(values);
+    }
+
+    /// Column names.
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// An owned copy (a [`Table`]).
+    pub fn to_table(&self) -> Table {
+        let mut t = Table::new();
+        for (n, c) in self.names.iter().zip(&self.columns) {
+            t.push(n.clone(), c.to_vec());
+        }
+        t
+    }
+
+    /// Writes the columns as CSV, the same text as [`Table::write_csv`] of [`Self::to_table`].
+    pub fn write_csv(&self, mut w: impl Write) -> std::io::Result<()> {
+        writeln!(w, "{}", self.names.join(","))?;
+        let rows = self.columns.first().map_or(0, |c| c.len());
+        let mut line = String::new();
+        for r in 0..rows {
+            line.clear();
+            for (i, c) in self.columns.iter().enumerate() {
+                if i > 0 {
+                    line.push(',');
+                }
+                write_number(c[r], &mut line);
+            }
+            line.push('\n');
+            w.write_all(line.as_bytes())?;
+        }
+        Ok(())
+    }
+}

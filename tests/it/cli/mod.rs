@@ -2,6 +2,7 @@
 
 mod compare;
 mod fe;
+mod hardening;
 mod identify_damping;
 mod modal;
 mod obstacle;

@@ -35,6 +35,14 @@ impl TimeGrid {
         }
     }
 
+    /// Time of sample `k`, s: `k dt`, rounded to the grid's decimal step when `dt` is the
+    /// reciprocal of a whole number `n` (0.001, 0.0005, 0.02): then `k / n`, the correctly
+    /// rounded quotient, so that sample 469 at 1 ms is written `0.469`, not the
+    /// `0.46900000000000003` of `469 * 0.001`.
+    pub fn time(&self, k: usize) -> f64 {
+        sample_time(self.dt, k)
+    }
+
     /// Last sample time `steps dt`, s.
     pub fn end_time(&self) -> f64 {
         self.steps as f64 * self.dt
@@ -57,5 +65,18 @@ impl TimeGrid {
             ));
         }
         Ok(())
+    }
+}
+
+/// How close `n dt` must be to 1 for `dt` to count as `1 / n` (a few roundings of a decimal).
+const RECIPROCAL_SLACK: f64 = 1e-12;
+
+/// [`TimeGrid::time`] for a step `dt` (s) and sample index `k`.
+pub fn sample_time(dt: f64, k: usize) -> f64 {
+    let n = (1.0 / dt).round();
+    if n >= 1.0 && (n * dt - 1.0).abs() < RECIPROCAL_SLACK {
+        k as f64 / n
+    } else {
+        k as f64 * dt
     }
 }

@@ -220,7 +220,7 @@ pub fn run_crossing(model: &Model, config: &CrossingConfig) -> Result<Crossing, 
         } else {
             world.axle_forces()?
         };
-        time.push(k as f64 * config.dt);
+        time.push(crate::grid::sample_time(config.dt, k));
         front.push(forces.front, yf);
         rear.push(forces.rear, yr);
     }

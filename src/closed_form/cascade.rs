@@ -146,7 +146,7 @@ impl Cascade {
         );
         let n = steps + 1;
         let mut r = CascadeResponse {
-            time: (0..n).map(|k| k as f64 * dt).collect(),
+            time: (0..n).map(|k| crate::grid::sample_time(dt, k)).collect(),
             input: (0..n)
                 .map(|k| if k < k_end { pulse.amplitude } else { 0.0 })
                 .collect(),
@@ -197,8 +197,13 @@ impl Cascade {
         steps: usize,
         pulse_evaluation: PulseEvaluation,
     ) -> Result<CascadeResponse, NumericalError> {
-        let time: Vec<f64> = (0..=steps).map(|k| k as f64 * dt).collect();
-        let input: Vec<f64> = time.iter().map(|&t| excitation.value(t)).collect();
+        // the input is evaluated at `k dt`; the reported times are rounded to the grid
+        let input: Vec<f64> = (0..=steps)
+            .map(|k| excitation.value(k as f64 * dt))
+            .collect();
+        let time: Vec<f64> = (0..=steps)
+            .map(|k| crate::grid::sample_time(dt, k))
+            .collect();
         let (rows, base) = match excitation {
             Excitation::Pulse(p) => match pulse_evaluation {
                 PulseEvaluation::Direct => (

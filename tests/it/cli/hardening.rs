@@ -231,6 +231,13 @@ fn item10_messages_name_the_right_thing_in_human_words() {
     assert!(t.contains("HHT-alpha with alpha = -0.1"), "{t}");
     assert!(t.contains("one-way coupling"), "{t}");
     assert!(!t.contains("Hht {") && !t.contains("OneWay"), "{t}");
+    // times are written on the grid: 469 ms is 0.469, not 0.46900000000000003
+    let json = boomdyn(&["run", "--method", "both", "--format", "json"], dir.path());
+    let j = String::from_utf8_lossy(&json.stdout);
+    for line in j.lines().filter(|l| l.contains("\"t_m")) {
+        assert!(!line.contains("00000000"), "float noise in a time: {line}");
+    }
+    assert!(j.contains("\"t_max\": 0.469"), "{j}");
     // an overflowing mass blames the mass, not the tyre
     let heavy =
         boomdyn::model::DEFAULT_MODEL_TOML.replacen("mass_kg = 1250.0", "mass_kg = 1e308", 1);

@@ -157,7 +157,12 @@ pub fn check_memory(request: &RunRequest, extra_bytes_per_sample: u64) -> Result
             Method::ClosedForm => 0,
             Method::Fe | Method::Both => FE_BYTES_PER_SAMPLE,
         };
-    let needed = samples * per_sample as f64;
+    let mut needed = samples * per_sample as f64;
+    if let ExcitationRequest::Rapier { .. } = request.excitation {
+        // the crossing at its own step, and its force record (time, force)
+        let crossing_samples = (request.duration / crate::chassis::DEFAULT_DT).ceil() + 2.0;
+        needed += crossing_samples * (crate::chassis::CROSSING_BYTES_PER_SAMPLE + 16) as f64;
+    }
     if needed.is_nan() || needed > MEMORY_BUDGET_BYTES as f64 {
         return Err(format!(
             "duration / dt = {samples:.0} samples of {per_sample} bytes would need {:.0} MiB, \

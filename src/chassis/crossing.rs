@@ -25,6 +25,10 @@ use crate::model::{self, Model, KMH_TO_M_PER_S};
 /// well under 1 % (tests/it/chassis/convergence.rs).
 pub const DEFAULT_DT: f64 = 1e-3;
 
+/// Memory of a crossing's histories per sample, bytes: the time and four histories per axle
+/// (total, dynamic and longitudinal force, axle height), one `f64` each.
+pub const CROSSING_BYTES_PER_SAMPLE: u64 = 9 * 8;
+
 /// Time added after the rear wheels leave the block for the bounce to decay, s: about four
 /// decay time constants `1 / (z1 w1)` = 0.36 s of the front axle.
 pub const SETTLE_TIME: f64 = 1.5;
@@ -62,7 +66,25 @@ impl CrossingConfig {
     pub fn validate(&self) -> Result<(), InputError> {
         super::world::validate_options(&self.world_options())?;
         model::check_duration(crate::error::REQUEST, "duration", self.duration)?;
-        TimeGrid::check_samples(crate::error::REQUEST, "dt", self.dt, self.duration)
+        TimeGrid::check_samples(crate::error::REQUEST, "dt", self.dt, self.duration)?;
+        let samples = (self.duration / self.dt).ceil() + 1.0;
+        let needed = samples * CROSSING_BYTES_PER_SAMPLE as f64;
+        if needed > crate::grid::MEMORY_BUDGET_BYTES as f64 {
+            return Err(InputError::invalid(
+                crate::error::REQUEST,
+                "duration",
+                self.duration,
+                format!(
+                    "duration / dt = {samples:.0} samples of {CROSSING_BYTES_PER_SAMPLE} bytes \
+                     would need {:.0} MiB, above the {} MiB memory budget (at dt = {} s): use a \
+                     larger dt or a shorter duration",
+                    needed / 1048576.0,
+                    crate::grid::MEMORY_BUDGET_BYTES >> 20,
+                    self.dt
+                ),
+            ));
+        }
+        Ok(())
     }
 
     fn world_options(&self) -> WorldOptions {

@@ -18,7 +18,9 @@ pub mod terrain;
 pub mod tyre;
 pub mod world;
 
-pub use crossing::{run_crossing, step_warnings, Crossing, CrossingConfig, DEFAULT_DT};
+pub use crossing::{
+    run_crossing, step_warnings, Crossing, CrossingConfig, CROSSING_BYTES_PER_SAMPLE, DEFAULT_DT,
+};
 pub use history::AxleHistory;
 pub use layout::MassLayout;
 pub use summary::{AxleSummary, CrossingSummary};

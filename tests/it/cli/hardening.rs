@@ -74,6 +74,14 @@ fn item2_a_run_over_the_memory_budget_is_refused_naming_the_memory() {
     let dir = tempfile::tempdir().unwrap();
     let out = boomdyn(&["run", "--duration", "50000"], dir.path());
     assert_refused(&out, &["--duration", "MiB", "budget"]);
+    // the crossing's histories count too: obstacle, and run's rapier excitation
+    let out = boomdyn(&["obstacle", "--duration", "40000"], dir.path());
+    assert_refused(&out, &["--duration", "MiB", "budget"]);
+    let out = boomdyn(
+        &["run", "--excitation", "rapier", "--duration", "25000"],
+        dir.path(),
+    );
+    assert_refused(&out, &["--duration", "MiB", "budget"]);
     // compare: the record's end sets the span; the error names the record and --dt
     std::fs::write(dir.path().join("m.csv"), "t,tip\n0,0\n40000,0.1\n").unwrap();
     let out = boomdyn(&["compare", "--measured", "m.csv"], dir.path());

@@ -10,6 +10,10 @@ use crate::error::InputError;
 /// Largest number of output samples accepted (keeps a mistyped dt from filling the disk).
 pub const MAX_SAMPLES: usize = 50_000_000;
 
+/// Memory a command-line run may take, bytes (2 GiB): requests whose histories would need
+/// more are refused before they start, naming the memory they would need.
+pub const MEMORY_BUDGET_BYTES: u64 = 2 << 30;
+
 /// Fraction of a step by which `duration / dt` may exceed a whole number and still count as it.
 const WHOLE_STEP_SLACK: f64 = 1e-9;
 
@@ -29,6 +33,14 @@ impl TimeGrid {
             dt,
             steps: (duration / dt - WHOLE_STEP_SLACK).ceil().max(1.0) as usize,
         }
+    }
+
+    /// Time of sample `k`, s: `k dt`, rounded to the grid's decimal step when `dt` is the
+    /// reciprocal of a whole number `n` (0.001, 0.0005, 0.02): then `k / n`, the correctly
+    /// rounded quotient, so that sample 469 at 1 ms is written `0.469`, not the
+    /// `0.46900000000000003` of `469 * 0.001`.
+    pub fn time(&self, k: usize) -> f64 {
+        sample_time(self.dt, k)
     }
 
     /// Last sample time `steps dt`, s.
@@ -53,5 +65,18 @@ impl TimeGrid {
             ));
         }
         Ok(())
+    }
+}
+
+/// How close `n dt` must be to 1 for `dt` to count as `1 / n` (a few roundings of a decimal).
+const RECIPROCAL_SLACK: f64 = 1e-12;
+
+/// [`TimeGrid::time`] for a step `dt` (s) and sample index `k`.
+pub fn sample_time(dt: f64, k: usize) -> f64 {
+    let n = (1.0 / dt).round();
+    if n >= 1.0 && (n * dt - 1.0).abs() < RECIPROCAL_SLACK {
+        k as f64 / n
+    } else {
+        k as f64 * dt
     }
 }

@@ -25,6 +25,10 @@ use crate::model::{self, Model, KMH_TO_M_PER_S};
 /// well under 1 % (tests/it/chassis/convergence.rs).
 pub const DEFAULT_DT: f64 = 1e-3;
 
+/// Memory of a crossing's histories per sample, bytes: the time and four histories per axle
+/// (total, dynamic and longitudinal force, axle height), one `f64` each.
+pub const CROSSING_BYTES_PER_SAMPLE: u64 = 9 * 8;
+
 /// Time added after the rear wheels leave the block for the bounce to decay, s: about four
 /// decay time constants `1 / (z1 w1)` = 0.36 s of the front axle.
 pub const SETTLE_TIME: f64 = 1.5;
@@ -62,7 +66,25 @@ impl CrossingConfig {
     pub fn validate(&self) -> Result<(), InputError> {
         super::world::validate_options(&self.world_options())?;
         model::check_duration(crate::error::REQUEST, "duration", self.duration)?;
-        TimeGrid::check_samples(crate::error::REQUEST, "dt", self.dt, self.duration)
+        TimeGrid::check_samples(crate::error::REQUEST, "dt", self.dt, self.duration)?;
+        let samples = (self.duration / self.dt).ceil() + 1.0;
+        let needed = samples * CROSSING_BYTES_PER_SAMPLE as f64;
+        if needed > crate::grid::MEMORY_BUDGET_BYTES as f64 {
+            return Err(InputError::invalid(
+                crate::error::REQUEST,
+                "duration",
+                self.duration,
+                format!(
+                    "duration / dt = {samples:.0} samples of {CROSSING_BYTES_PER_SAMPLE} bytes \
+                     would need {:.0} MiB, above the {} MiB memory budget (at dt = {} s): use a \
+                     larger dt or a shorter duration",
+                    needed / 1048576.0,
+                    crate::grid::MEMORY_BUDGET_BYTES >> 20,
+                    self.dt
+                ),
+            ));
+        }
+        Ok(())
     }
 
     fn world_options(&self) -> WorldOptions {
@@ -72,6 +94,73 @@ impl CrossingConfig {
             with_obstacle: self.with_obstacle,
         }
     }
+}
+
+/// Fewest steps per period of an axle's bounce for it to count as resolved: the FE step
+/// guard's rule ([`crate::fe::guards::MIN_STEPS_PER_PERIOD`]).
+pub const MIN_STEPS_PER_BOUNCE: f64 = crate::fe::guards::MIN_STEPS_PER_PERIOD;
+
+/// Fewest steps per period of an axle's bounce below which the explicit contact step cannot
+/// follow it at all (it then launches the axle: 28 m at dt = 0.1 s).
+pub const MIN_STABLE_STEPS_PER_BOUNCE: f64 = 2.0;
+
+/// The guard on the rapier step against each axle's bounce on its tyres,
+/// `f = sqrt(k / m) / (2 pi)` with the axle's static load as mass: a warning below
+/// [`MIN_STEPS_PER_BOUNCE`] steps a period, refused below [`MIN_STABLE_STEPS_PER_BOUNCE`]
+/// (and a step longer than the duration is refused).
+pub fn step_warnings(model: &Model, config: &CrossingConfig) -> Result<Vec<String>, InputError> {
+    config.validate()?;
+    let src = crate::error::REQUEST;
+    if config.dt > config.duration {
+        return Err(InputError::invalid(
+            src,
+            "dt",
+            config.dt,
+            format!(
+                "the step must not exceed the duration ({} s): the run would end at dt",
+                config.duration
+            ),
+        ));
+    }
+    let layout = super::MassLayout::from_model(model)?;
+    let g = crate::model::GRAVITY;
+    let mut out = Vec::new();
+    for (name, load, k) in [
+        (
+            "front axle",
+            layout.front_static_load(),
+            model.sprayer.tyre_stiffness,
+        ),
+        (
+            "rear axle",
+            layout.rear_static_load(),
+            model.chassis.rear_tyre_stiffness,
+        ),
+    ] {
+        let f = (k * g / load).sqrt() / (2.0 * std::f64::consts::PI);
+        let steps = 1.0 / (f * config.dt);
+        if steps < MIN_STABLE_STEPS_PER_BOUNCE {
+            return Err(InputError::invalid(
+                src,
+                "dt",
+                config.dt,
+                format!(
+                    "{steps:.2} steps per period of the {name}'s bounce on its tyres ({f:.3} Hz), \
+                     fewer than {MIN_STABLE_STEPS_PER_BOUNCE}: the contact cannot follow it (use \
+                     at most {:.3e} s)",
+                    1.0 / (MIN_STEPS_PER_BOUNCE * f)
+                ),
+            ));
+        }
+        if steps < MIN_STEPS_PER_BOUNCE {
+            out.push(format!(
+                "dt = {} s gives {steps:.1} steps per period of the {name}'s bounce on its tyres \
+                 ({f:.3} Hz), fewer than {MIN_STEPS_PER_BOUNCE}: the forces are poorly resolved",
+                config.dt
+            ));
+        }
+    }
+    Ok(out)
 }
 
 /// Time for the rear wheels to clear the block plus [`SETTLE_TIME`], s.
@@ -153,7 +242,7 @@ pub fn run_crossing(model: &Model, config: &CrossingConfig) -> Result<Crossing, 
         } else {
             world.axle_forces()?
         };
-        time.push(k as f64 * config.dt);
+        time.push(crate::grid::sample_time(config.dt, k));
         front.push(forces.front, yf);
         rear.push(forces.rear, yr);
     }

@@ -54,9 +54,14 @@ pub enum ExcitationKind {
     RapierTyreForce,
 }
 
-/// `boomdyn sweep`: lists on the command line extend those of the sweep file.
+/// `boomdyn sweep`: lists on the command line extend those of the sweep file. Rows are
+/// streamed to `--out DIR/sweep.csv` in case order; a rerun with the same sweep resumes.
 #[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true)]
 pub struct SweepArgs {
+    /// `merge DIR`: join the shards of a split sweep.
+    #[command(subcommand)]
+    pub action: Option<SweepAction>,
     /// Base model file (TOML); default: the embedded SWAN3WP-500, type A section.
     #[arg(long, value_name = "FILE")]
     pub model: Option<PathBuf>,
@@ -121,9 +126,60 @@ pub struct SweepArgs {
     /// Worker threads; default: one per core.
     #[arg(long, value_name = "N", default_value_t = 0)]
     pub threads: usize,
-    /// Folder for sweep.csv.
+    /// Folder for sweep.csv (and sweep.spec); an unfinished sweep there of the same lists,
+    /// model, method and grid is resumed, another sweep's is refused.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// How each case is solved.
+    #[arg(long, value_enum, default_value_t = SweepMethodArg::ClosedForm)]
+    pub method: SweepMethodArg,
+    /// FE elements per boom (with --method fe or fe-modal).
+    #[arg(long, value_name = "N", default_value_t = boomdyn::fe::DEFAULT_ELEMENTS)]
+    pub elements: usize,
+    /// Run only shard K of N (K from 0): the cases whose index i has i mod N == K, into
+    /// DIR/sweep.K-of-N.csv (needs --out); join them with `boomdyn sweep merge DIR`.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+}
+
+/// Subcommands of `boomdyn sweep`.
+#[derive(Debug, Subcommand)]
+pub enum SweepAction {
+    /// Join DIR/sweep.K-of-N.csv (K = 0..N-1) into DIR/sweep.csv, byte for byte the file one
+    /// process writes; refuses missing, duplicated, unfinished or mismatched shards.
+    Merge {
+        /// The folder holding the shards.
+        dir: PathBuf,
+    },
+}
+
+/// How `boomdyn sweep` solves each case.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SweepMethodArg {
+    /// The closed-form cascade (exact recursion).
+    ClosedForm,
+    /// The FE boom (one-way, --elements) by modal superposition.
+    FeModal,
+    /// The FE boom (one-way, --elements) by Newmark average acceleration at --dt.
+    Fe,
+}
+
+impl SweepArgs {
+    /// The per-case runner the options ask for.
+    pub fn method(&self) -> boomdyn::sweep::SweepMethod {
+        let fe = FeRequest {
+            elements: self.elements,
+            ..FeRequest::default()
+        };
+        match self.method {
+            SweepMethodArg::ClosedForm => boomdyn::sweep::SweepMethod::ClosedForm,
+            SweepMethodArg::FeModal => boomdyn::sweep::SweepMethod::FeModal(FeRequest {
+                solver: Solver::Modal,
+                ..fe
+            }),
+            SweepMethodArg::Fe => boomdyn::sweep::SweepMethod::Fe(fe),
+        }
+    }
 }
 
 /// `boomdyn validate`.

@@ -1,18 +1,28 @@
-//! `boomdyn sweep`: the sweep file and flags -> cases -> solved in parallel -> `sweep.csv` and one line.
+//! `boomdyn sweep`: the sweep file and flags -> the lazy case list -> solved on worker threads
+//! -> rows streamed in case order to `sweep.csv` (or a shard's file) and one line; and
+//! `boomdyn sweep merge DIR`.
 
-use crate::cli::SweepArgs;
-use boomdyn::Error;
+use crate::cli::{SweepAction, SweepArgs};
+use boomdyn::sweep::{Shard, SweepFile, SweepSettings};
+use boomdyn::{Error, InputError};
 
 /// Runs the command.
 pub fn execute(args: &SweepArgs) -> Result<(), Error> {
+    if let Some(SweepAction::Merge { dir }) = &args.action {
+        let r = boomdyn::sweep::merge_shards(dir)?;
+        println!(
+            "merged {} shards: {} rows -> {}",
+            r.shards,
+            r.rows,
+            r.path.display()
+        );
+        return Ok(());
+    }
     use boomdyn::model::{check_dt, check_duration, check_modes};
     let model = boomdyn::model::load_model(args.model.as_deref())?;
     let (mut file, source) = match &args.file {
-        Some(p) => (boomdyn::sweep::SweepFile::read(p)?, p.display().to_string()),
-        None => (
-            boomdyn::sweep::SweepFile::default(),
-            "command line".to_string(),
-        ),
+        Some(p) => (SweepFile::read(p)?, p.display().to_string()),
+        None => (SweepFile::default(), "command line".to_string()),
     };
     file.speeds_kmh.extend(&args.speeds);
     file.lengths_m.extend(&args.lengths);
@@ -31,38 +41,93 @@ pub fn execute(args: &SweepArgs) -> Result<(), Error> {
         "--duration",
         args.duration.unwrap_or(model.simulation.duration),
     )?;
-    let settings = boomdyn::sweep::SweepSettings {
+    // the sample cap of `run`: one case's histories must fit the stated budget
+    boomdyn::grid::TimeGrid::check_samples(cl, "--dt", dt, duration)?;
+    let max_elements = boomdyn::fe::boom::MAX_ELEMENTS;
+    if !(1..=max_elements).contains(&args.elements) {
+        return Err(InputError::invalid(
+            cl,
+            "--elements",
+            args.elements,
+            format!("the number of elements must be between 1 and {max_elements}"),
+        )
+        .into());
+    }
+    let shard = match &args.shard {
+        Some(text) => Shard::parse(cl, "--shard", text)?,
+        None => Shard::WHOLE,
+    };
+    if args.shard.is_some() && args.out.is_none() {
+        return Err(InputError::invalid(
+            cl,
+            "--shard",
+            args.shard.as_deref().unwrap_or(""),
+            "a shard writes DIR/sweep.K-of-N.csv: give --out DIR",
+        )
+        .into());
+    }
+    let settings = SweepSettings {
+        method: args.method(),
         modes: check_modes(cl, "--modes", args.modes.unwrap_or(model.simulation.modes))?,
         dt,
         steps: boomdyn::grid::TimeGrid::covering(dt, duration).steps,
         threads: args.threads,
         progress: true,
+        shard,
     };
-    let start = std::time::Instant::now();
-    let results = boomdyn::sweep::run_sweep(&spec, &settings)?;
-    let seconds = start.elapsed().as_secs_f64();
-    if let Some(dir) = &args.out {
-        let mut csv = Vec::new();
-        boomdyn::sweep::sweep_table(&results)
-            .write_csv(&mut csv)
-            .expect("writing to memory cannot fail");
-        boomdyn::output::write_outputs(dir, &[("sweep.csv", csv)])?;
-    }
-    let up = results
-        .iter()
-        .map(|r| r.summary.tip_abs.max)
-        .fold(f64::MIN, f64::max);
-    let down = results
-        .iter()
-        .map(|r| r.summary.tip_abs.min)
-        .fold(f64::MAX, f64::min);
-    println!(
-        "{} cases in {:.3} s ({:.0} cases/s); tip (absolute) up to {:+.4} m, down to {:+.4} m",
-        results.len(),
-        seconds,
-        results.len() as f64 / seconds,
-        up,
-        down
+    let spec_text = format!(
+        "# boomdyn sweep spec v1\n{}{}",
+        spec.describe(),
+        settings.describe()
     );
+    let header = boomdyn::sweep::header();
+    let sharded = args.shard.is_some();
+    let rows = shard.cases_of(spec.len());
+    let start = std::time::Instant::now();
+    let (stats, resumed) = match &args.out {
+        Some(dir) => {
+            // refuse another sweep's output before creating anything
+            boomdyn::sweep::check_existing(dir, shard, sharded, &spec_text, &header, rows)?;
+            let opened =
+                boomdyn::sweep::open_output(dir, shard, sharded, &spec_text, &header, rows)?;
+            let mut w = std::io::BufWriter::with_capacity(1 << 16, opened.file);
+            let stats = boomdyn::sweep::run_streaming(&spec, &settings, opened.done, &mut w)
+                .map_err(|e| match e {
+                    Error::Write { source, .. } => Error::Write {
+                        path: opened.path.clone(),
+                        source,
+                    },
+                    e => e,
+                })?;
+            (stats, opened.done)
+        }
+        None => (
+            boomdyn::sweep::run_streaming(&spec, &settings, 0, &mut std::io::sink())?,
+            0,
+        ),
+    };
+    let seconds = start.elapsed().as_secs_f64();
+    let of = if sharded {
+        format!(" (shard {}/{} of {} cases)", shard.index, shard.count, spec.len())
+    } else {
+        String::new()
+    };
+    let skipped = if resumed > 0 {
+        format!(", {resumed} already done")
+    } else {
+        String::new()
+    };
+    if stats.cases > 0 {
+        println!(
+            "{} cases{of}{skipped} in {:.3} s ({:.0} cases/s); tip (absolute) up to {:+.4} m, down to {:+.4} m",
+            stats.cases,
+            seconds,
+            stats.cases as f64 / seconds,
+            stats.tip_abs_max,
+            stats.tip_abs_min
+        );
+    } else {
+        println!("0 cases{of}{skipped}: nothing left to run");
+    }
     Ok(())
 }

@@ -26,6 +26,10 @@ use crate::model::{
     parse_model, Model, DEFAULT_MODEL_TOML, DEFAULT_MODEL_TYPE_B_TOML, KMH_TO_M_PER_S,
 };
 
+/// Most cases a sweep may have: 2^53, so that every index is exact in the CSV's `case`
+/// column (read back as a number). Cases are enumerated lazily, so this bounds no memory.
+pub const MAX_CASES: u64 = 1 << 53;
+
 /// A named cross-section (area and second moment; material from the model).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -71,7 +75,7 @@ pub struct SweepFile {
 #[derive(Debug, Clone)]
 pub struct Case {
     /// Index in the product, from 0.
-    pub index: usize,
+    pub index: u64,
     /// Speed, m/s.
     pub speed: f64,
     /// Pulse force, N.
@@ -82,11 +86,135 @@ pub struct Case {
     pub model: Model,
 }
 
-/// The validated sweep: the list of cases.
+/// The validated sweep: the base model and the lists of the product, never the product
+/// itself. Case `i` is decoded from `i` in mixed radix, the damping list varying fastest, then
+/// stiffness, mass, length, section, and the speed slowest ([`SweepSpec::fill_case`]).
 #[derive(Debug, Clone)]
 pub struct SweepSpec {
-    /// Every case.
-    pub cases: Vec<Case>,
+    /// The base model (every case is a copy with the swept fields replaced).
+    pub base: Model,
+    /// Speeds, m/s, each with its pulse force, N.
+    pub speeds: Vec<(f64, f64)>,
+    /// Sections.
+    pub sections: Vec<NamedSection>,
+    /// One-side boom lengths, m.
+    pub lengths: Vec<f64>,
+    /// Fixed-end masses m2, kg.
+    pub masses: Vec<f64>,
+    /// Suspension stiffnesses k2, N/m.
+    pub stiffnesses: Vec<f64>,
+    /// Suspension dampings c2, N s/m.
+    pub dampings: Vec<f64>,
+    /// Number of cases (the product of the list lengths).
+    pub count: u64,
+}
+
+impl SweepSpec {
+    /// Number of cases.
+    pub fn len(&self) -> u64 {
+        self.count
+    }
+
+    /// True when the sweep has no case (never: an absent list keeps the base value).
+    pub fn is_empty(&self) -> bool {
+        self.count == 0
+    }
+
+    /// Case `index` (< [`SweepSpec::len`]), built anew.
+    pub fn case(&self, index: u64) -> Case {
+        let mut c = Case {
+            index: 0,
+            speed: 0.0,
+            pulse_force: 0.0,
+            section: String::new(),
+            model: self.base.clone(),
+        };
+        self.fill_case(index, &mut c);
+        c
+    }
+
+    /// Overwrites `case` (a case of this spec, or from [`SweepSpec::case`]) with case `index`,
+    /// reusing its allocations: the worker's per-case cost without a model clone.
+    pub fn fill_case(&self, index: u64, case: &mut Case) {
+        assert!(index < self.count, "case {index} of {}", self.count);
+        let mut rest = index;
+        let mut digit = |n: usize| {
+            let d = (rest % n as u64) as usize;
+            rest /= n as u64;
+            d
+        };
+        let c2 = self.dampings[digit(self.dampings.len())];
+        let k2 = self.stiffnesses[digit(self.stiffnesses.len())];
+        let m2 = self.masses[digit(self.masses.len())];
+        let length = self.lengths[digit(self.lengths.len())];
+        let section = &self.sections[digit(self.sections.len())];
+        let (speed, pulse_force) = self.speeds[digit(self.speeds.len())];
+        case.index = index;
+        case.speed = speed;
+        case.pulse_force = pulse_force;
+        case.section.clone_from(&section.name);
+        let model = &mut case.model;
+        model.boom.length = length;
+        model.boom.section.area = section.area_m2;
+        model.boom.section.second_moment_of_area = section.second_moment_of_area_m4;
+        model.boom.section_name.clone_from(&section.name);
+        model.suspension.fixed_end_mass = m2;
+        model.suspension.stiffness = k2;
+        model.suspension.damping = c2;
+    }
+
+    /// The lists and the base model as text, one `key = value` line each: what makes two
+    /// sweeps the same sweep (resume and merge compare it). Numbers in the CSV's shortest
+    /// round-trip form; the base model by an FNV-1a 64-bit hash of its JSON (its `source` path
+    /// left out, so a copy of the file elsewhere is the same model).
+    pub fn describe(&self) -> String {
+        let list = |v: &mut dyn Iterator<Item = f64>| {
+            let mut s = String::from("[");
+            for (i, x) in v.enumerate() {
+                if i > 0 {
+                    s.push_str(", ");
+                }
+                crate::output::write_number(x, &mut s);
+            }
+            s.push(']');
+            s
+        };
+        let mut base = self.base.clone();
+        base.source.clear();
+        let json = serde_json::to_string(&base).expect("a model serialises");
+        let sections: Vec<String> = self
+            .sections
+            .iter()
+            .map(|s| {
+                let mut t = format!("{:?} ", s.name);
+                crate::output::write_number(s.area_m2, &mut t);
+                t.push(' ');
+                crate::output::write_number(s.second_moment_of_area_m4, &mut t);
+                t
+            })
+            .collect();
+        format!(
+            "speeds_m_per_s = {}\npulse_forces_n = {}\nsections = [{}]\nlengths_m = {}\n\
+             fixed_end_mass_kg = {}\nsuspension_stiffness_n_per_m = {}\n\
+             suspension_damping_n_s_per_m = {}\ncases = {}\nbase_model_fnv1a64 = {:016x}\n",
+            list(&mut self.speeds.iter().map(|s| s.0)),
+            list(&mut self.speeds.iter().map(|s| s.1)),
+            sections.join(", "),
+            list(&mut self.lengths.iter().copied()),
+            list(&mut self.masses.iter().copied()),
+            list(&mut self.stiffnesses.iter().copied()),
+            list(&mut self.dampings.iter().copied()),
+            self.count,
+            fnv1a64(json.as_bytes()),
+        )
+    }
+}
+
+/// FNV-1a, 64 bit: a fixed, documented hash (std's hasher may change between releases).
+pub(crate) fn fnv1a64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
 }
 
 fn check_list(source: &str, field: &str, v: &[f64], rule_positive: bool) -> Result<(), InputError> {
@@ -165,47 +293,60 @@ impl SweepFile {
         );
         let damps = or(&self.suspension_damping_n_s_per_m, base.suspension.damping);
         let sections = self.sections(base, source)?;
-        let mut cases = Vec::new();
-        for &speed in &speeds {
-            let pulse_force = match self.pulse_force_n {
-                Some(f) => f,
-                None => base.pulse_force_at(speed).map_err(|_| {
-                    InputError::invalid(
-                        source,
-                        "speeds_kmh",
-                        speed / KMH_TO_M_PER_S,
-                        "outside the model's pulse table: give pulse_force_n (--pulse-force)",
-                    )
-                })?,
-            };
-            for section in &sections {
-                for &length in &lengths {
-                    for &m2 in &masses {
-                        for &k2 in &stiffs {
-                            for &c2 in &damps {
-                                let mut model = base.clone();
-                                model.boom.length = length;
-                                model.boom.section.area = section.area_m2;
-                                model.boom.section.second_moment_of_area =
-                                    section.second_moment_of_area_m4;
-                                model.boom.section_name = section.name.clone();
-                                model.suspension.fixed_end_mass = m2;
-                                model.suspension.stiffness = k2;
-                                model.suspension.damping = c2;
-                                cases.push(Case {
-                                    index: cases.len(),
-                                    speed,
-                                    pulse_force,
-                                    section: section.name.clone(),
-                                    model,
-                                });
-                            }
-                        }
-                    }
-                }
-            }
-        }
-        Ok(SweepSpec { cases })
+        let speeds = speeds
+            .into_iter()
+            .map(|speed| {
+                let force = match self.pulse_force_n {
+                    Some(f) => f,
+                    None => base.pulse_force_at(speed).map_err(|_| {
+                        InputError::invalid(
+                            source,
+                            "speeds_kmh",
+                            speed / KMH_TO_M_PER_S,
+                            "outside the model's pulse table: give pulse_force_n (--pulse-force)",
+                        )
+                    })?,
+                };
+                Ok((speed, force))
+            })
+            .collect::<Result<Vec<_>, InputError>>()?;
+        let count = [
+            speeds.len(),
+            sections.len(),
+            lengths.len(),
+            masses.len(),
+            stiffs.len(),
+            damps.len(),
+        ]
+        .iter()
+        .try_fold(1u64, |n, &len| n.checked_mul(len as u64))
+        .filter(|&n| n <= MAX_CASES)
+        .ok_or_else(|| {
+            InputError::invalid(
+                source,
+                "lists",
+                format!(
+                    "{} x {} x {} x {} x {} x {}",
+                    speeds.len(),
+                    sections.len(),
+                    lengths.len(),
+                    masses.len(),
+                    stiffs.len(),
+                    damps.len()
+                ),
+                format!("the product of the list lengths must not exceed {MAX_CASES} cases"),
+            )
+        })?;
+        Ok(SweepSpec {
+            base: base.clone(),
+            speeds,
+            sections,
+            lengths,
+            masses,
+            stiffnesses: stiffs,
+            dampings: damps,
+            count,
+        })
     }
 
     fn sections(&self, base: &Model, source: &str) -> Result<Vec<NamedSection>, InputError> {

@@ -1,0 +1,200 @@
+//! How one case is solved: the per-case runner of a sweep, one variant per method.
+//!
+//! - [`SweepMethod::ClosedForm`]: the paper's cascade (Yan et al. 2021, eqs. 1-9: the tyre,
+//!   the suspension and the cantilever modes) solved exactly on the grid `t = k dt`. When both
+//!   pulse edges lie on the grid it runs the structured exact recursion
+//!   ([`crate::closed_form::CascadeStepper`], `x_{k+1} = e^(A dt) x_k + ...`, constant input
+//!   between edges) and keeps only the absolute tip history, in a buffer the worker reuses;
+//!   otherwise it runs the general recursion ([`Cascade::respond`]). Both give the numbers of
+//!   `boomdyn run` (`tests/it/sweep/`).
+//! - [`SweepMethod::Fe`] / [`SweepMethod::FeModal`]: the FE boom driven one way by the
+//!   cascade's root motion ([`crate::fe::simulate::simulate`]), stepped by the integrator of
+//!   the request, or by modal superposition.
+//!
+//! Extension point: the rigid-body `drive` model (branch `drive`, `src/multibody/`) becomes
+//! one more variant here plus one arm in [`SweepMethod::solve`] (and the word `drive` in
+//! [`SweepMethod::name`]); the streaming, ordering, sharding and merging code does not change.
+
+use crate::closed_form::{Cascade, CascadeParameters, PulseEvaluation};
+use crate::error::{Error, NumericalError};
+use crate::excitation::{Excitation, RectangularPulse};
+use crate::fe::{FeRequest, Solver};
+use crate::metrics::{self, Extrema};
+
+use super::spec::Case;
+
+/// The metrics a sweep row reports for one case (SI).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CaseMetrics {
+    /// Absolute tip displacement y2 + w(L), m.
+    pub tip_abs: Extrema,
+    /// Tip deflection relative to the root w(L), m (only its extreme values are reported).
+    pub tip_rel: Extrema,
+    /// Dominant period of the absolute tip motion, s.
+    pub period_s: Option<f64>,
+    /// Settling time of the absolute tip (5 % band), s.
+    pub settling_time_s: Option<f64>,
+}
+
+/// How each case of a sweep is solved.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SweepMethod {
+    /// The closed-form cascade.
+    ClosedForm,
+    /// The FE boom by modal superposition (`Solver::Modal`, one-way).
+    FeModal(FeRequest),
+    /// The FE boom by the request's time integrator.
+    Fe(FeRequest),
+}
+
+/// Buffers one worker reuses from case to case.
+#[derive(Debug, Default)]
+pub struct Scratch {
+    time: Vec<f64>,
+    tip_abs: Vec<f64>,
+}
+
+impl SweepMethod {
+    /// The method's name as the CLI spells it.
+    pub fn name(&self) -> &'static str {
+        match self {
+            SweepMethod::ClosedForm => "closed-form",
+            SweepMethod::FeModal(_) => "fe-modal",
+            SweepMethod::Fe(_) => "fe",
+        }
+    }
+
+    /// The method and its settings as `key = value` lines (part of a sweep's identity).
+    pub fn describe(&self) -> String {
+        match self {
+            SweepMethod::ClosedForm => format!("method = {}\n", self.name()),
+            SweepMethod::FeModal(fe) | SweepMethod::Fe(fe) => {
+                format!("method = {}\nfe = {fe:?}\n", self.name())
+            }
+        }
+    }
+
+    /// Solves one case on the grid `k dt`, `k = 0..=steps`, with `modes` cantilever modes.
+    pub fn solve(
+        &self,
+        case: &Case,
+        modes: usize,
+        dt: f64,
+        steps: usize,
+        scratch: &mut Scratch,
+    ) -> Result<CaseMetrics, Error> {
+        let cascade = Cascade::new(CascadeParameters::from_model(&case.model, modes)?);
+        let pulse = RectangularPulse {
+            amplitude: case.pulse_force,
+            duration: case.model.pulse_duration_at(case.speed),
+        };
+        match self {
+            SweepMethod::ClosedForm => {
+                if let Some(m) = closed_form_on_grid(&cascade, &pulse, dt, steps, scratch)? {
+                    return Ok(m);
+                }
+                let r = cascade.respond(
+                    &Excitation::Pulse(pulse),
+                    dt,
+                    steps,
+                    PulseEvaluation::Recursion,
+                )?;
+                Ok(metrics_of(&r.time, &r.tip_abs, &r.tip_rel))
+            }
+            SweepMethod::FeModal(fe) | SweepMethod::Fe(fe) => {
+                let mut fe = *fe;
+                if let SweepMethod::FeModal(_) = self {
+                    fe.solver = Solver::Modal;
+                }
+                let excitation = Excitation::Pulse(pulse);
+                let cf = match cascade.pulse_response_on_grid(&pulse, dt, steps)? {
+                    Some(r) => r,
+                    None => cascade.respond(&excitation, dt, steps, PulseEvaluation::Recursion)?,
+                };
+                let f = crate::fe::simulate::simulate(
+                    &case.model,
+                    &fe,
+                    &excitation,
+                    &cf,
+                    dt,
+                    steps,
+                    modes,
+                )?;
+                Ok(metrics_of(&f.time, &f.tip_abs, &f.tip_rel))
+            }
+        }
+    }
+}
+
+fn metrics_of(time: &[f64], tip_abs: &[f64], tip_rel: &[f64]) -> CaseMetrics {
+    CaseMetrics {
+        tip_abs: metrics::extrema(time, tip_abs),
+        tip_rel: metrics::extrema(time, tip_rel),
+        period_s: metrics::dominant_period(time, tip_abs),
+        settling_time_s: metrics::settling_time(time, tip_abs, metrics::SETTLING_FRACTION),
+    }
+}
+
+/// The structured exact recursion with the pulse edges on the grid, keeping the absolute tip
+/// history only (reused buffer) and the relative tip's extremes on the fly. `None` when an
+/// edge is off the grid. The same operations as [`Cascade::pulse_response_on_grid`], so the
+/// same numbers.
+fn closed_form_on_grid(
+    cascade: &Cascade,
+    pulse: &RectangularPulse,
+    dt: f64,
+    steps: usize,
+    scratch: &mut Scratch,
+) -> Result<Option<CaseMetrics>, NumericalError> {
+    let k_end = (pulse.duration / dt).round();
+    if (pulse.duration - k_end * dt).abs() > crate::lti::GRID_SNAP_TOLERANCE * dt {
+        return Ok(None);
+    }
+    let k_end = k_end as usize;
+    let n = steps + 1;
+    if scratch.time.len() != n || scratch.time.get(1) != Some(&dt) {
+        scratch.time.clear();
+        scratch.time.extend((0..n).map(|k| k as f64 * dt));
+    }
+    let mut stepper = cascade.stepper(dt);
+    let tip_abs = &mut scratch.tip_abs;
+    tip_abs.clear();
+    tip_abs.reserve(n);
+    let w0 = stepper.tip_rel();
+    tip_abs.push(stepper.root_displacement() + w0);
+    let mut rel = Extrema {
+        max: w0,
+        t_max: 0.0,
+        min: w0,
+        t_min: 0.0,
+    };
+    for k in 0..steps {
+        let u = if k < k_end { pulse.amplitude } else { 0.0 };
+        stepper.step(u, u);
+        let w = stepper.tip_rel();
+        let a = stepper.root_displacement() + w;
+        if !a.is_finite() {
+            return Err(NumericalError::Diverged {
+                time: (k + 1) as f64 * dt,
+                step: k + 1,
+                detail: "non-finite tip displacement".into(),
+            });
+        }
+        tip_abs.push(a);
+        if w > rel.max {
+            rel.max = w;
+            rel.t_max = scratch.time[k + 1];
+        }
+        if w < rel.min {
+            rel.min = w;
+            rel.t_min = scratch.time[k + 1];
+        }
+    }
+    let time = &scratch.time[..];
+    Ok(Some(CaseMetrics {
+        tip_abs: metrics::extrema(time, tip_abs),
+        tip_rel: rel,
+        period_s: metrics::dominant_period(time, tip_abs),
+        settling_time_s: metrics::settling_time(time, tip_abs, metrics::SETTLING_FRACTION),
+    }))
+}

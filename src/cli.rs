@@ -138,7 +138,7 @@ pub struct SweepArgs {
     pub elements: usize,
     /// Run only shard K of N (K from 0): the cases whose index i has i mod N == K, into
     /// DIR/sweep.K-of-N.csv (needs --out); join them with `boomdyn sweep merge DIR`.
-    #[arg(long, value_name = "K/N")]
+    #[arg(long, value_name = "K/N", allow_hyphen_values = true)]
     pub shard: Option<String>,
 }
 

@@ -108,7 +108,12 @@ pub fn execute(args: &SweepArgs) -> Result<(), Error> {
     };
     let seconds = start.elapsed().as_secs_f64();
     let of = if sharded {
-        format!(" (shard {}/{} of {} cases)", shard.index, shard.count, spec.len())
+        format!(
+            " (shard {}/{} of {} cases)",
+            shard.index,
+            shard.count,
+            spec.len()
+        )
     } else {
         String::new()
     };

@@ -85,17 +85,12 @@ pub fn merge_shards(dir: &Path) -> Result<MergeReport, Error> {
         }
     }
     let spec_of = |k: u64| -> Result<(PathBuf, String), Error> {
-        let p = dir.join(
-            Shard {
-                index: k,
-                count: n,
-            }
-            .spec_name(true),
-        );
+        let p = dir.join(Shard { index: k, count: n }.spec_name(true));
         if !p.exists() {
             return Err(refuse(&p, format!("shard {k} of {n} has no spec file")));
         }
-        let text = crate::bounded_read::read_text_capped(&p, super::output::SPEC_MAX_BYTES, "sweep spec")?;
+        let text =
+            crate::bounded_read::read_text_capped(&p, super::output::SPEC_MAX_BYTES, "sweep spec")?;
         Ok((p, text))
     };
     let (_, spec0) = spec_of(0)?;
@@ -119,10 +114,7 @@ pub fn merge_shards(dir: &Path) -> Result<MergeReport, Error> {
         .read_byte_record(&mut expected_header)
         .expect("the header parses");
     for k in 0..n {
-        let shard = Shard {
-            index: k,
-            count: n,
-        };
+        let shard = Shard { index: k, count: n };
         let p = dir.join(shard.csv_name(true));
         let f = std::fs::File::open(&p).map_err(|source| InputError::Read {
             file: p.clone(),
@@ -189,7 +181,10 @@ pub fn merge_shards(dir: &Path) -> Result<MergeReport, Error> {
                 .ok()
                 .and_then(|s| s.parse::<u64>().ok());
             if record.len() != super::row::COLUMNS.len() || index != Some(i) {
-                return Err(refuse(p, format!("the row where case {i} belongs is not case {i}")));
+                return Err(refuse(
+                    p,
+                    format!("the row where case {i} belongs is not case {i}"),
+                ));
             }
             if let Some(w) = out.as_mut() {
                 w.write_byte_record(&record).map_err(|e| Error::Write {
@@ -200,7 +195,10 @@ pub fn merge_shards(dir: &Path) -> Result<MergeReport, Error> {
         }
         for (p, r) in readers.iter_mut() {
             if matches!(r.read_byte_record(&mut record), Ok(true)) {
-                return Err(refuse(p, format!("holds rows beyond the sweep's {total} cases")));
+                return Err(refuse(
+                    p,
+                    format!("holds rows beyond the sweep's {total} cases"),
+                ));
             }
         }
         if let Some(w) = out {

@@ -16,6 +16,4 @@ pub use output::{check_existing, open_output, OpenedOutput, SPEC_MAX_BYTES};
 pub use row::{header, write_row, COLUMNS};
 pub use shard::Shard;
 pub use spec::{Case, NamedSection, SweepFile, SweepSpec, MAX_CASES};
-pub use stream::{
-    run_streaming, SweepSettings, SweepStats, CHUNK_CASES, WINDOW_CHUNKS_PER_THREAD,
-};
+pub use stream::{run_streaming, SweepSettings, SweepStats, CHUNK_CASES, WINDOW_CHUNKS_PER_THREAD};

@@ -128,7 +128,8 @@ fn scan_rows(
             .expect("the header parses");
     }
     match reader.read_byte_record(&mut record) {
-        Ok(true) if record == expected_header && reader.position().byte() == header.len() as u64 => {}
+        Ok(true)
+            if record == expected_header && reader.position().byte() == header.len() as u64 => {}
         _ => {
             return Err(refuse(
                 "its header is not this sweep's header: not resumed".into(),
@@ -212,7 +213,10 @@ pub fn open_output(
     std::fs::create_dir_all(dir).map_err(|e| write_err(dir, e))?;
     let path = dir.join(shard.csv_name(sharded));
     let spec_path = dir.join(shard.spec_name(sharded));
-    let existing = path.exists() && std::fs::metadata(&path).map(|m| m.len() > 0).unwrap_or(false);
+    let existing = path.exists()
+        && std::fs::metadata(&path)
+            .map(|m| m.len() > 0)
+            .unwrap_or(false);
     if !existing {
         std::fs::write(&spec_path, spec_text).map_err(|e| write_err(&spec_path, e))?;
         let mut file = File::create(&path).map_err(|e| write_err(&path, e))?;
@@ -229,6 +233,7 @@ pub fn open_output(
         .open(&path)
         .map_err(|e| write_err(&path, e))?;
     file.set_len(good_end).map_err(|e| write_err(&path, e))?;
-    file.seek(SeekFrom::End(0)).map_err(|e| write_err(&path, e))?;
+    file.seek(SeekFrom::End(0))
+        .map_err(|e| write_err(&path, e))?;
     Ok(OpenedOutput { file, path, done })
 }

@@ -1,3 +1,4 @@
 //! Parameter sweeps.
 
 mod product_and_fast_path;
+mod streaming;

@@ -80,13 +80,12 @@ fn product_of_lists() {
     )
     .unwrap();
     let spec = file.expand(&model, "test").unwrap();
-    assert_eq!(spec.cases.len(), 12);
-    assert!(spec
-        .cases
+    assert_eq!(spec.len(), 12);
+    let cases: Vec<_> = (0..spec.len()).map(|i| spec.case(i)).collect();
+    assert!(cases
         .iter()
         .any(|c| c.section == "B" && c.model.boom.section.area == 2.09e-3));
-    assert!(spec
-        .cases
+    assert!(cases
         .iter()
         .all(|c| c.model.suspension.fixed_end_mass == 100.0));
 }

@@ -9,8 +9,8 @@
 # OUT_DIR/sweep.K-of-N.csv (which cases a shard owns is boomdyn's rule: see `boomdyn sweep
 # --help`). Every task must get the same SWEEP OPTIONS: they define the case list.
 #
-# DEPENDS ON `boomdyn sweep --shard K/N` and `boomdyn sweep merge` (issue 14, not yet in
-# boomdyn): until they land the task stops with a message (examples/slurm/test-local.sh checks).
+# Shard K owns the cases with index i mod N == K; a task rerun with the same options resumes
+# its shard (rows already in OUT_DIR/sweep.K-of-N.csv are skipped).
 #
 # Environment:
 #   BOOMDYN  the boomdyn binary (default: `boomdyn` on PATH; e.g. target/release/boomdyn)

@@ -134,8 +134,8 @@ pub fn merge_shards(dir: &Path) -> Result<MergeReport, Error> {
     let mut record = csv::ByteRecord::new();
     for pass in [false, true] {
         if pass {
-            for k in 0..n as usize {
-                let p = readers[k].0.clone();
+            for reader in readers.iter_mut() {
+                let p = reader.0.clone();
                 let f = std::fs::File::open(&p).map_err(|source| InputError::Read {
                     file: p.clone(),
                     source,
@@ -145,7 +145,7 @@ pub fn merge_shards(dir: &Path) -> Result<MergeReport, Error> {
                     .flexible(true)
                     .from_reader(BufReader::new(f));
                 r.read_byte_record(&mut record).ok();
-                readers[k].1 = r;
+                reader.1 = r;
             }
         }
         let out_path = dir.join(".sweep.csv.partial");

@@ -152,9 +152,11 @@ fn closed_form_on_grid(
     }
     let k_end = k_end as usize;
     let n = steps + 1;
-    if scratch.time.len() != n || scratch.time.get(1) != Some(&dt) {
+    if scratch.time.len() != n || scratch.time.get(1) != Some(&crate::grid::sample_time(dt, 1)) {
         scratch.time.clear();
-        scratch.time.extend((0..n).map(|k| k as f64 * dt));
+        scratch
+            .time
+            .extend((0..n).map(|k| crate::grid::sample_time(dt, k)));
     }
     let mut stepper = cascade.stepper(dt);
     let tip_abs = &mut scratch.tip_abs;
@@ -175,7 +177,7 @@ fn closed_form_on_grid(
         let a = stepper.root_displacement() + w;
         if !a.is_finite() {
             return Err(NumericalError::Diverged {
-                time: (k + 1) as f64 * dt,
+                time: crate::grid::sample_time(dt, k + 1),
                 step: k + 1,
                 detail: "non-finite tip displacement".into(),
             });

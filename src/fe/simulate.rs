@@ -9,8 +9,14 @@
 //! - coupled: the axle force drives [`super::coupled`]; a base-acceleration record prescribes
 //!   the root and cannot drive it (an input error).
 //!
-//! [`simulate`] builds the damped boom and picks the integrator; the two couplings are two
-//! functions (`one_way`, `coupled`); the request and its defaults are [`super::request`].
+//! [`simulate`] builds the damped boom and checks the integrator against the coupling; the
+//! two couplings are two functions (`one_way`, `coupled`), whose fixed-step integrators run
+//! in the one loop [`super::integrate::drive()`]; the request and its defaults are
+//! [`super::request`]. The integrator and the input are held in types that cannot hold an
+//! impossible combination (modal superposition of the coupled system; a base-motion record
+//! driving the axle), so that no match has an arm that cannot happen.
+
+use std::borrow::Cow;
 
 use serde::Serialize;
 
@@ -19,18 +25,18 @@ use super::boom::{DampedBoom, ModeDamping};
 use super::coupled::coupled_system;
 use super::damping::Rayleigh;
 use super::guards::step_warnings;
+use super::integrate::drive;
 use super::mesh::BeamMesh;
-use super::modal_stepper::{integrate_modal, retained_modes};
-use super::newmark::{integrate, NewmarkParameters};
+use super::modal_stepper::{retained_modes, ModalStepper};
+use super::newmark::{NewmarkParameters, NewmarkStepper};
 use super::one_way::one_way_system;
 use super::request::{Coupling, FeRequest, Solver};
-use super::system::SampledInput;
+use super::system::{LinearDynamics, SampledInput};
 use crate::closed_form::{CascadeParameters, CascadeResponse};
 use crate::error::{Error, InputError};
 use crate::excitation::{Excitation, PiecewiseLinear};
 use crate::grid::TimeGrid;
 use crate::model::Model;
-
 /// What the FE run reports besides its histories.
 #[derive(Debug, Clone, Serialize)]
 pub struct FeReport {
@@ -86,23 +92,24 @@ pub fn simulate(
     };
     let boom = DampedBoom::new(mesh, request.damping, model.boom.damping_ratio)?;
     let parameters = CascadeParameters::from_model(model, 1)?;
-    let integrator = match request.solver {
-        Solver::Newmark => Integrator::Newmark(NewmarkParameters::average_acceleration()),
-        Solver::Hht { alpha } => Integrator::Newmark(NewmarkParameters::hht(alpha)?),
-        Solver::Diffsol { rtol } => Integrator::Diffsol { rtol },
-        Solver::Modal => Integrator::Modal,
-    };
     let grid = TimeGrid { dt, steps };
+    let forcing = Forcing::of(excitation, grid.end_time());
     let run = match request.coupling {
         Coupling::OneWay => one_way(
             &boom,
             &parameters,
-            integrator,
-            excitation,
+            OneWayIntegrator::of(request.solver)?,
+            &forcing,
             closed_form,
             grid,
         )?,
-        Coupling::Coupled => coupled(&boom, &parameters, integrator, excitation, grid)?,
+        Coupling::Coupled => coupled(
+            &boom,
+            &parameters,
+            CoupledIntegrator::of(request.solver)?,
+            &forcing,
+            grid,
+        )?,
     };
     let tip_abs = run
         .y2
@@ -128,15 +135,78 @@ pub fn simulate(
     })
 }
 
-/// The integrator of a [`Solver`], with its parameters checked.
+/// The integrator of a one-way run, its parameters checked.
 #[derive(Debug, Clone, Copy)]
-enum Integrator {
+enum OneWayIntegrator {
+    /// Newmark or HHT, fixed step = output step.
+    Newmark(NewmarkParameters),
+    /// Modal superposition, fixed step = output step.
+    Modal,
+    /// diffsol, adaptive, at relative tolerance `rtol`.
+    Diffsol { rtol: f64 },
+}
+
+impl OneWayIntegrator {
+    /// The integrator of `solver` (an error for an HHT alpha out of range).
+    fn of(solver: Solver) -> Result<Self, InputError> {
+        Ok(match solver {
+            Solver::Newmark => Self::Newmark(NewmarkParameters::average_acceleration()),
+            Solver::Hht { alpha } => Self::Newmark(NewmarkParameters::hht(alpha)?),
+            Solver::Diffsol { rtol } => Self::Diffsol { rtol },
+            Solver::Modal => Self::Modal,
+        })
+    }
+}
+
+/// The integrator of a coupled run, its parameters checked: modal superposition is not one
+/// (its modes are the clamped boom's, not the coupled system's).
+#[derive(Debug, Clone, Copy)]
+enum CoupledIntegrator {
     /// Newmark or HHT, fixed step = output step.
     Newmark(NewmarkParameters),
     /// diffsol, adaptive, at relative tolerance `rtol`.
     Diffsol { rtol: f64 },
-    /// Modal superposition (one-way only).
-    Modal,
+}
+
+impl CoupledIntegrator {
+    /// The integrator of `solver` (an error for modal superposition or an HHT alpha out of
+    /// range).
+    fn of(solver: Solver) -> Result<Self, InputError> {
+        Ok(match solver {
+            Solver::Newmark => Self::Newmark(NewmarkParameters::average_acceleration()),
+            Solver::Hht { alpha } => Self::Newmark(NewmarkParameters::hht(alpha)?),
+            Solver::Diffsol { rtol } => Self::Diffsol { rtol },
+            Solver::Modal => {
+                return Err(InputError::invalid(
+                    crate::error::REQUEST,
+                    "solver",
+                    "modal",
+                    "modal superposition runs the one-way boom only (use --coupling one-way)",
+                ))
+            }
+        })
+    }
+}
+
+/// What the excitation drives: a force on the axle (the pulse as a record up to the end of
+/// the grid), or the root, by a measured acceleration record.
+#[derive(Debug, Clone)]
+enum Forcing<'a> {
+    /// `F(t)` on the axle, N.
+    AxleForce(Cow<'a, PiecewiseLinear>),
+    /// `y2''(t)` of the root, m/s^2.
+    RootAcceleration(&'a PiecewiseLinear),
+}
+
+impl<'a> Forcing<'a> {
+    /// The forcing of `excitation` on a grid ending at `t_end` (s).
+    fn of(excitation: &'a Excitation, t_end: f64) -> Self {
+        match excitation {
+            Excitation::Pulse(p) => Self::AxleForce(Cow::Owned(p.to_record(t_end))),
+            Excitation::Force(r) => Self::AxleForce(Cow::Borrowed(r)),
+            Excitation::BaseAcceleration(r) => Self::RootAcceleration(r),
+        }
+    }
 }
 
 /// The histories one coupling produces.
@@ -147,13 +217,18 @@ struct Histories {
     tip_rel: Vec<f64>,
 }
 
-/// The force record of a force-type excitation (`None` for a base-acceleration record).
-fn force_record(excitation: &Excitation, t_end: f64) -> Option<PiecewiseLinear> {
-    match excitation {
-        Excitation::Pulse(p) => Some(p.to_record(t_end)),
-        Excitation::Force(r) => Some(r.clone()),
-        Excitation::BaseAcceleration(_) => None,
-    }
+/// The Newmark/HHT stepper of `system` at the input's step, from rest with its first value.
+fn newmark_stepper(
+    system: LinearDynamics,
+    parameters: NewmarkParameters,
+    input: &SampledInput,
+) -> Result<NewmarkStepper, Error> {
+    Ok(NewmarkStepper::new(
+        system,
+        parameters,
+        input.dt,
+        input.right[0],
+    )?)
 }
 
 /// One-way: the boom driven at its root by the cascade's `y2''` (or the base-acceleration
@@ -161,55 +236,60 @@ fn force_record(excitation: &Excitation, t_end: f64) -> Option<PiecewiseLinear> 
 fn one_way(
     boom: &DampedBoom,
     parameters: &CascadeParameters,
-    integrator: Integrator,
-    excitation: &Excitation,
+    integrator: OneWayIntegrator,
+    forcing: &Forcing<'_>,
     closed_form: &CascadeResponse,
     TimeGrid { dt, steps }: TimeGrid,
 ) -> Result<Histories, Error> {
     let system = one_way_system(boom);
     let dofs = system.dofs();
     let tip = boom.beam.mesh.tip_dof();
-    let root_input = || match excitation {
-        Excitation::BaseAcceleration(r) => SampledInput::from_record(r, dt, steps),
-        _ => SampledInput::continuous(dt, closed_form.root_acceleration.clone()),
+    let root_input = || match forcing {
+        Forcing::RootAcceleration(r) => SampledInput::from_record(r, dt, steps),
+        Forcing::AxleForce(_) => {
+            SampledInput::continuous(dt, closed_form.root_acceleration.clone())
+        }
     };
-    let prescribed = |tip_rel| Histories {
-        dofs,
-        y1: closed_form.y1.clone(),
-        y2: closed_form.y2.clone(),
-        tip_rel,
-    };
-    Ok(match integrator {
-        Integrator::Newmark(p) => {
+    let tip_rel = match integrator {
+        OneWayIntegrator::Newmark(p) => {
+            let input = root_input();
+            let mut stepper = newmark_stepper(system, p, &input)?;
             let mut tip_rel = Vec::with_capacity(steps + 1);
-            integrate(system, p, &root_input(), tip, |_, s| {
+            drive(&mut stepper, &input, tip, |_, s| {
                 tip_rel.push(s.displacement()[tip])
             })?;
-            prescribed(tip_rel)
+            tip_rel
         }
-        Integrator::Modal => {
-            let modes = retained_modes(boom, dt);
-            prescribed(integrate_modal(boom, modes, &root_input())?)
+        OneWayIntegrator::Modal => {
+            let input = root_input();
+            let mut stepper = ModalStepper::new(boom, retained_modes(boom, dt), dt)?;
+            let mut tip_rel = Vec::with_capacity(steps + 1);
+            drive(&mut stepper, &input, (), |_, s| tip_rel.push(s.tip_rel()))?;
+            tip_rel
         }
-        Integrator::Diffsol { rtol } => {
-            let force = force_record(excitation, steps as f64 * dt);
-            let drive = match (excitation, &force) {
-                (Excitation::BaseAcceleration(r), _) => AdaptiveDrive::Input(r),
-                (_, Some(f)) => AdaptiveDrive::CascadeStages {
+        OneWayIntegrator::Diffsol { rtol } => {
+            let drive = match forcing {
+                Forcing::RootAcceleration(r) => AdaptiveDrive::Input(r),
+                Forcing::AxleForce(force) => AdaptiveDrive::CascadeStages {
                     parameters,
-                    force: f,
+                    force: force.as_ref(),
                 },
-                (_, None) => unreachable!("a force-type excitation has a force record"),
             };
             let r = integrate_adaptive(&system, drive, dt, steps, rtol, &[tip])?;
             let tip_rel = r.dofs.into_iter().next().expect("one watched DOF");
-            Histories {
+            return Ok(Histories {
                 dofs,
                 y1: r.y1.or_else(|| closed_form.y1.clone()),
                 y2: r.y2.unwrap_or_else(|| closed_form.y2.clone()),
                 tip_rel,
-            }
+            });
         }
+    };
+    Ok(Histories {
+        dofs,
+        y1: closed_form.y1.clone(),
+        y2: closed_form.y2.clone(),
+        tip_rel,
     })
 }
 
@@ -218,20 +298,11 @@ fn one_way(
 fn coupled(
     boom: &DampedBoom,
     parameters: &CascadeParameters,
-    integrator: Integrator,
-    excitation: &Excitation,
+    integrator: CoupledIntegrator,
+    forcing: &Forcing<'_>,
     TimeGrid { dt, steps }: TimeGrid,
 ) -> Result<Histories, Error> {
-    if let Integrator::Modal = integrator {
-        return Err(InputError::invalid(
-            crate::error::REQUEST,
-            "solver",
-            "modal",
-            "modal superposition runs the one-way boom only (use --coupling one-way)",
-        )
-        .into());
-    }
-    let Some(force) = force_record(excitation, steps as f64 * dt) else {
+    let Forcing::AxleForce(force) = forcing else {
         return Err(InputError::invalid(
             crate::error::REQUEST,
             "coupling",
@@ -250,18 +321,19 @@ fn coupled(
         Vec::with_capacity(steps + 1),
     ];
     match integrator {
-        Integrator::Newmark(p) => {
-            let input = SampledInput::from_record(&force, dt, steps);
-            integrate(system, p, &input, layout.tip, |_, s| {
+        CoupledIntegrator::Newmark(p) => {
+            let input = SampledInput::from_record(force, dt, steps);
+            let mut stepper = newmark_stepper(system, p, &input)?;
+            drive(&mut stepper, &input, layout.tip, |_, s| {
                 for (o, &i) in out.iter_mut().zip(&watch) {
                     o.push(s.displacement()[i]);
                 }
             })?;
         }
-        Integrator::Diffsol { rtol } => {
+        CoupledIntegrator::Diffsol { rtol } => {
             let r = integrate_adaptive(
                 &system,
-                AdaptiveDrive::Input(&force),
+                AdaptiveDrive::Input(force.as_ref()),
                 dt,
                 steps,
                 rtol,
@@ -271,7 +343,6 @@ fn coupled(
                 *o = d;
             }
         }
-        Integrator::Modal => unreachable!("rejected above"),
     }
     let [tip_rel, y2, y1] = out;
     Ok(Histories {

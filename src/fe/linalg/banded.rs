@@ -19,8 +19,8 @@
 //! L_(j+k,j) x_(j+k)`, with `L`'s columns stored as rows so both passes are dot products).
 //! Each pass's critical path is one multiply-add per DOF: about 25 flops per DOF in all.
 
+use super::error::FactorError;
 use super::profile::SymmetricProfile;
-use crate::error::NumericalError;
 
 /// Half-bandwidth of the band part.
 pub const HALF_BANDWIDTH: usize = 3;
@@ -241,8 +241,9 @@ pub struct BandedLdl {
 
 impl BandedLdl {
     /// Factorises `a` (a profile matrix of the bordered band shape); `None` if `a` has
-    /// another shape, an error if it is not positive definite (`name` labels it).
-    pub fn new(a: &SymmetricProfile, name: &str) -> Result<Option<Self>, NumericalError> {
+    /// another shape, a [`FactorError`] with the failing pivot's index if it is not positive
+    /// definite (`name` labels it).
+    pub fn new(a: &SymmetricProfile, name: &str) -> Result<Option<Self>, FactorError> {
         let Some(band) = split(a) else {
             return Ok(None);
         };
@@ -428,6 +429,21 @@ mod tests {
             for (g, w) in got.iter().zip(&x) {
                 assert!((g - w).abs() < TOLERANCE, "solve {g} vs {w}");
             }
+        }
+    }
+
+    #[test]
+    fn an_indefinite_bordered_band_names_the_failing_pivot() {
+        // (16, 2): a negative diagonal entry in the band, then one in the border
+        for failing in [9, 17] {
+            let mut a = bordered(16, 2);
+            a.add(failing, failing, -40.0);
+            let e = BandedLdl::new(&a, "S").unwrap_err();
+            assert!(
+                matches!(&e, FactorError::NonPositivePivot { matrix, index, pivot }
+                    if matrix == "S" && *index == failing && *pivot < 0.0),
+                "{e:?}"
+            );
         }
     }
 

@@ -7,7 +7,7 @@
 //! profile. The Cholesky factor has the same profile as the matrix (fill stays inside the
 //! envelope), so it is computed in place of a copy, once; solving with it is allocation-free.
 
-use crate::error::NumericalError;
+use super::error::FactorError;
 
 /// A symmetric matrix in row-profile storage (lower triangle, diagonal included).
 #[derive(Debug, Clone, PartialEq)]
@@ -157,7 +157,7 @@ impl SymmetricProfile {
     }
 
     /// Cholesky factor `A = L L^T`, computed once. `name` labels the matrix in the error.
-    pub fn cholesky(&self, name: &str) -> Result<ProfileCholesky, NumericalError> {
+    pub fn cholesky(&self, name: &str) -> Result<ProfileCholesky, FactorError> {
         ProfileCholesky::new(self, name)
     }
 }
@@ -172,8 +172,9 @@ pub struct ProfileCholesky {
 impl ProfileCholesky {
     /// Factorises `a` (row-oriented, Jennings' profile Cholesky):
     /// `L_ij = (A_ij - sum_k L_ik L_jk) / L_jj`, `L_ii = sqrt(A_ii - sum_k L_ik^2)`, the sums over
-    /// the columns both rows store. A pivot `<= 0` means `a` is not positive definite.
-    pub fn new(a: &SymmetricProfile, name: &str) -> Result<Self, NumericalError> {
+    /// the columns both rows store. A pivot `<= 0` (or not finite) means `a` is not positive
+    /// definite: [`FactorError::NonPositivePivot`] with its index and value.
+    pub fn new(a: &SymmetricProfile, name: &str) -> Result<Self, FactorError> {
         let mut l = a.clone();
         let n = l.order();
         let mut inverse_diagonal = vec![0.0; n];
@@ -197,9 +198,10 @@ impl ProfileCholesky {
                 d -= v * v;
             }
             if !(d > 0.0 && d.is_finite()) {
-                return Err(NumericalError::NotPositiveDefinite {
+                return Err(FactorError::NonPositivePivot {
                     matrix: name.to_string(),
                     index: i,
+                    pivot: d,
                 });
             }
             let lii = d.sqrt();
@@ -318,10 +320,36 @@ mod tests {
         a.add(1, 0, 2.0);
         a.add(1, 1, 1.0);
         a.add(2, 2, 1.0);
+        // second pivot: 1 - 2^2 = -3
         let e = a.cholesky("K").unwrap_err();
-        assert!(matches!(
+        assert_eq!(
             e,
-            NumericalError::NotPositiveDefinite { index: 1, .. }
+            FactorError::NonPositivePivot {
+                matrix: "K".into(),
+                index: 1,
+                pivot: -3.0
+            }
+        );
+        assert_eq!(e.to_string(), "K is not positive definite (pivot 1 = -3)");
+        // at the fe boundary: the crate's error, same matrix and index
+        let n = crate::error::NumericalError::from(e);
+        assert!(matches!(
+            &n,
+            crate::error::NumericalError::NotPositiveDefinite { matrix, index: 1 } if matrix == "K"
         ));
+        assert_eq!(n.to_string(), "K is not positive definite (pivot 1)");
+    }
+
+    #[test]
+    fn non_finite_pivot_is_named() {
+        let mut a = SymmetricProfile::banded(3, 1);
+        a.add(0, 0, 1.0);
+        a.add(1, 1, 1.0);
+        a.add(2, 2, f64::NAN);
+        let e = a.cholesky("M").unwrap_err();
+        assert!(
+            matches!(e, FactorError::NonPositivePivot { index: 2, pivot, .. } if pivot.is_nan()),
+            "{e:?}"
+        );
     }
 }

@@ -5,6 +5,7 @@ mod base_motion;
 mod convergence;
 mod coupled;
 mod diffsol;
+mod drive;
 mod element;
 mod hht;
 mod large_mesh;

@@ -11,6 +11,10 @@
 //! is a piecewise-linear record: the solver stops at each of its samples, so that a kink or
 //! a jump of the input is always at a step boundary, never inside a step.
 //!
+//! The steps are diffsol's own (error-controlled), not the output grid's: this integrator
+//! keeps its own loop (step, stop at each record sample, interpolate onto the grid) and does
+//! not implement the fixed-step trait [`super::FixedStepper`] nor run in [`super::drive()`].
+//!
 //! Memory: diffsol 0.19's builder finds the sparsity of the Jacobian and of the mass matrix
 //! by probing every column at once with a vector of `n^2` lanes (`n` states), held twice on
 //! the device side and once copied to the host, so building the problem takes about
@@ -26,10 +30,10 @@ use ::diffsol::{
     FaerSparseLU, FaerSparseMat, OdeBuilder, OdeSolverMethod, OdeSolverStopReason, Vector,
 };
 
-use super::system::LinearDynamics;
 use crate::closed_form::CascadeParameters;
 use crate::error::NumericalError;
 use crate::excitation::PiecewiseLinear;
+use crate::fe::system::LinearDynamics;
 
 /// Relative tolerance of the reference runs.
 pub const REFERENCE_RTOL: f64 = 1e-8;

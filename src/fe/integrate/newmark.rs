@@ -17,15 +17,16 @@
 //! [`NewmarkStepper::new`]; [`NewmarkStepper::step`] does two matrix-vector products and one
 //! factored solve, with no allocation. When the matrices are a band of half-bandwidth 3 with
 //! a few dense trailing rows (the one-way and the coupled boom with Rayleigh damping), the
-//! step runs on [`super::linalg::banded`]'s contiguous kernels (`L D L^T`, fused `C v + K u`);
+//! step runs on [`crate::fe::linalg::banded`]'s contiguous kernels (`L D L^T`, fused `C v + K u`);
 //! otherwise (modal damping: a dense `C`) on the profile Cholesky.
 
 use serde::Serialize;
 
-use super::linalg::ProfileCholesky;
-use super::linalg::{BandVector, BandedBordered, BandedLdl};
-use super::system::{LinearDynamics, SampledInput};
+use super::drive::drive;
+use super::stepper::FixedStepper;
 use crate::error::{InputError, NumericalError};
+use crate::fe::linalg::{BandVector, BandedBordered, BandedLdl, ProfileCholesky, SymmetricProfile};
+use crate::fe::system::{LinearDynamics, SampledInput};
 
 /// Newmark/HHT parameters.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -162,8 +163,8 @@ impl NewmarkStepper {
         let mut s = system.mass.clone();
         let cd = (1.0 + p.alpha) * p.gamma * dt;
         let kd = (1.0 + p.alpha) * p.beta * dt * dt;
-        s = super::SymmetricProfile::combine(1.0, &s, cd, &system.damping);
-        s = super::SymmetricProfile::combine(1.0, &s, kd, &system.stiffness);
+        s = SymmetricProfile::combine(1.0, &s, cd, &system.damping);
+        s = SymmetricProfile::combine(1.0, &s, kd, &system.stiffness);
         let name = "Newmark effective matrix M + g dt C + b dt^2 K";
         let banded = (
             BandedBordered::from_profile(&system.damping),
@@ -373,37 +374,50 @@ impl NewmarkStepper {
 /// Largest |displacement| (m or rad) accepted before the solution counts as diverged.
 pub const DIVERGENCE_LIMIT: f64 = 1e6;
 
-/// Integrates from rest over the sampled input, calling `observe(k, stepper)` at every grid
-/// time (k = 0..=steps). `watch` is a DOF checked every step: a non-finite value or one
-/// beyond [`DIVERGENCE_LIMIT`] stops the run with the time and the step.
+impl FixedStepper for NewmarkStepper {
+    /// The DOF whose displacement is checked against [`DIVERGENCE_LIMIT`].
+    type Watch = usize;
+
+    fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    fn step_to(&mut self, s_left: f64) {
+        self.step(s_left);
+    }
+
+    fn set_input(&mut self, s_right: f64) {
+        self.jump(s_right - self.s);
+    }
+
+    fn check_step(&self, watch: usize) -> Result<(), String> {
+        let x = self.u[watch];
+        if x.is_finite() && x.abs() <= DIVERGENCE_LIMIT {
+            Ok(())
+        } else {
+            Err(format!("DOF {watch} = {x}"))
+        }
+    }
+
+    fn check_end(&self) -> Result<(), String> {
+        match self.u.iter().position(|x| !x.is_finite()) {
+            Some(i) => Err(format!("DOF {i} is not finite")),
+            None => Ok(()),
+        }
+    }
+}
+
+/// Integrates from rest over the sampled input in the one loop [`drive()`], calling
+/// `observe(k, stepper)` at every grid time (k = 0..=steps). `watch` is a DOF checked every
+/// step: a non-finite value or one beyond [`DIVERGENCE_LIMIT`] stops the run with the time
+/// and the step, as does a non-finite DOF at the end.
 pub fn integrate(
     system: LinearDynamics,
     parameters: NewmarkParameters,
     input: &SampledInput,
     watch: usize,
-    mut observe: impl FnMut(usize, &NewmarkStepper),
+    observe: impl FnMut(usize, &NewmarkStepper),
 ) -> Result<(), NumericalError> {
     let mut stepper = NewmarkStepper::new(system, parameters, input.dt, input.right[0])?;
-    observe(0, &stepper);
-    for k in 1..=input.steps() {
-        stepper.step(input.left[k]);
-        stepper.jump(input.right[k] - input.left[k]);
-        let x = stepper.displacement()[watch];
-        if !(x.is_finite() && x.abs() <= DIVERGENCE_LIMIT) {
-            return Err(NumericalError::Diverged {
-                time: stepper.time(),
-                step: k,
-                detail: format!("DOF {watch} = {x}"),
-            });
-        }
-        observe(k, &stepper);
-    }
-    if let Some(i) = stepper.displacement().iter().position(|x| !x.is_finite()) {
-        return Err(NumericalError::Diverged {
-            time: stepper.time(),
-            step: stepper.step_index(),
-            detail: format!("DOF {i} is not finite"),
-        });
-    }
-    Ok(())
+    drive(&mut stepper, input, watch, observe)
 }

@@ -16,16 +16,18 @@
 //!
 //! Number of modes ([`retained_modes`]), the accuracy rule: every mode below
 //! `1 / (MIN_STEPS_PER_PERIOD dt)` (the band the sampled input and the fixed-step FE resolve,
-//! [`super::guards::MIN_STEPS_PER_PERIOD`] steps per period), and at least as many as bring
+//! [`crate::fe::guards::MIN_STEPS_PER_PERIOD`] steps per period), and at least as many as bring
 //! the truncated static tip share `|R|` under [`MODAL_TIP_RESIDUAL`] of the static tip
 //! deflection `(K^-1 b)_tip`. The tip is the quantity reported; the effective modal mass
 //! (which governs the root shear, not reported) converges much more slowly for a cantilever
 //! (about `0.4 / N` left after N modes) and would not change the tip.
 
-use super::boom::DampedBoom;
-use super::guards::MIN_STEPS_PER_PERIOD;
-use super::system::SampledInput;
+use super::drive::drive;
+use super::stepper::FixedStepper;
 use crate::error::NumericalError;
+use crate::fe::boom::DampedBoom;
+use crate::fe::guards::MIN_STEPS_PER_PERIOD;
+use crate::fe::system::SampledInput;
 use crate::lti::LinearSystem;
 use nalgebra::{DMatrix, DVector};
 
@@ -196,29 +198,40 @@ impl ModalStepper {
     }
 }
 
+impl FixedStepper for ModalStepper {
+    /// Nothing to choose: the one output, the tip, is checked.
+    type Watch = ();
+
+    fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    fn step_to(&mut self, s_left: f64) {
+        self.step(self.s, s_left);
+    }
+
+    fn set_input(&mut self, s_right: f64) {
+        self.s = s_right;
+    }
+
+    fn check_step(&self, (): ()) -> Result<(), String> {
+        if self.tip_rel().is_finite() {
+            Ok(())
+        } else {
+            Err("modal tip is not finite".into())
+        }
+    }
+}
+
 /// Tip history on the input's grid (k = 0..=steps) by modal superposition with `modes`
-/// modes (see [`retained_modes`]).
+/// modes (see [`retained_modes`]), in the one loop [`drive()`].
 pub fn integrate_modal(
     boom: &DampedBoom,
     modes: usize,
     input: &SampledInput,
 ) -> Result<Vec<f64>, NumericalError> {
     let mut stepper = ModalStepper::new(boom, modes, input.dt)?;
-    stepper.set_input(input.right[0]);
     let mut tip = Vec::with_capacity(input.steps() + 1);
-    tip.push(stepper.tip_rel());
-    for k in 1..=input.steps() {
-        stepper.step(input.right[k - 1], input.left[k]);
-        stepper.set_input(input.right[k]);
-        let x = stepper.tip_rel();
-        if !x.is_finite() {
-            return Err(NumericalError::Diverged {
-                time: k as f64 * input.dt,
-                step: k,
-                detail: "modal tip is not finite".into(),
-            });
-        }
-        tip.push(x);
-    }
+    drive(&mut stepper, input, (), |_, s| tip.push(s.tip_rel()))?;
     Ok(tip)
 }

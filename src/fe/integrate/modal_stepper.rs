@@ -41,29 +41,33 @@ pub fn retained_modes(boom: &DampedBoom, dt: f64) -> usize {
     let w = &boom.modes.basis.angular_frequency;
     let cutoff = 2.0 * std::f64::consts::PI / (MIN_STEPS_PER_PERIOD * dt);
     let by_frequency = w.iter().take_while(|&&wi| wi < cutoff).count();
-    let (total, shares) = static_tip_shares(boom);
-    let mut residual = total;
-    let mut by_tip = shares.len();
-    for (k, share) in shares.iter().enumerate() {
-        residual -= share;
-        if residual.abs() <= MODAL_TIP_RESIDUAL * total.abs() {
-            by_tip = k + 1;
-            break;
+    let by_tip = match static_tip_shares(boom) {
+        Ok((total, shares)) => {
+            let mut residual = total;
+            let mut by_tip = shares.len();
+            for (k, share) in shares.iter().enumerate() {
+                residual -= share;
+                if residual.abs() <= MODAL_TIP_RESIDUAL * total.abs() {
+                    by_tip = k + 1;
+                    break;
+                }
+            }
+            by_tip
         }
-    }
+        // K does not factorise (nor could the modes be solved): keep them all, and let
+        // `ModalStepper::new` report the failing pivot
+        Err(_) => w.len(),
+    };
     by_frequency.max(by_tip).clamp(1, w.len())
 }
 
 /// `(K^-1 b)_tip` for the one-way load `b = -M_fa 1_a`, and each solved mode's share
-/// `phi_i(tip) g_i / w_i^2`.
-fn static_tip_shares(boom: &DampedBoom) -> (f64, Vec<f64>) {
+/// `phi_i(tip) g_i / w_i^2`; an error with the failing pivot if `K` does not factorise.
+fn static_tip_shares(boom: &DampedBoom) -> Result<(f64, Vec<f64>), NumericalError> {
     let beam = &boom.beam;
     let tip = beam.mesh.tip_dof();
     let load: Vec<f64> = beam.rigid_inertia.iter().map(|r| -r).collect();
-    let total = beam
-        .static_deflection(&load)
-        .map(|u| u[tip])
-        .unwrap_or(f64::NAN);
+    let total = beam.static_deflection(&load)?[tip];
     let shares = boom
         .modes
         .basis
@@ -75,7 +79,7 @@ fn static_tip_shares(boom: &DampedBoom) -> (f64, Vec<f64>) {
             phi[tip] * g / (w * w)
         })
         .collect();
-    (total, shares)
+    Ok((total, shares))
 }
 
 /// Exact per-mode recursion of the one-way boom, input `s = y2''` (m/s^2), tip output.
@@ -99,11 +103,12 @@ impl ModalStepper {
         let basis = &boom.modes.basis;
         let modes = modes.min(basis.shapes.len());
         let tip = boom.beam.mesh.tip_dof();
-        let (total, shares) = static_tip_shares(boom);
+        let (total, shares) = static_tip_shares(boom)?;
         if !total.is_finite() {
-            return Err(NumericalError::NotPositiveDefinite {
-                matrix: "beam stiffness K".into(),
-                index: 0,
+            return Err(NumericalError::Diverged {
+                time: 0.0,
+                step: 0,
+                detail: format!("static tip deflection (K^-1 b)_tip = {total}"),
             });
         }
         let load: Vec<f64> = boom.beam.rigid_inertia.iter().map(|r| -r).collect();

@@ -123,7 +123,9 @@ impl BoomOperator {
                 let damping = SymmetricProfile::combine(alpha, &beam.mass, beta, &beam.stiffness);
                 let mut s = SymmetricProfile::combine(1.0, &beam.mass, 0.5 * dt, &damping);
                 s.scale_add(1.0, 0.25 * dt * dt, &beam.stiffness);
-                let step = s.cholesky("boom Newmark matrix S")?;
+                let step = s
+                    .cholesky("boom Newmark matrix S")
+                    .map_err(crate::NumericalError::from)?;
                 (
                     Operators::Full {
                         mass: Box::new(beam.mass.clone()),

@@ -2,13 +2,15 @@
 //! Cholesky factor `A = L L^T`), [`banded`] (constant-band `L D L^T` and the bordered band
 //! of the coupled system, the kernels of the Newmark step) and [`cantilever_flexibility`]
 //! (the clamped cantilever's `K^-1` by statics, exact at the nodes and free of the
-//! `eps (L/h)^4` loss of a factorised `K`). A failed factorisation is a
-//! [`crate::NumericalError::NotPositiveDefinite`] carrying the matrix and the failing pivot
-//! index.
+//! `eps (L/h)^4` loss of a factorised `K`). A failed factorisation is a [`FactorError`]
+//! ([`error`]) carrying the matrix and the failing pivot index; it converts into
+//! [`crate::NumericalError::NotPositiveDefinite`] at the fe boundary.
 
 pub mod banded;
 pub mod cantilever_flexibility;
+pub mod error;
 pub mod profile;
 
 pub use banded::{BandVector, BandedBordered, BandedLdl};
+pub use error::FactorError;
 pub use profile::{ProfileCholesky, SymmetricProfile};

@@ -16,16 +16,18 @@
 //!
 //! Number of modes ([`retained_modes`]), the accuracy rule: every mode below
 //! `1 / (MIN_STEPS_PER_PERIOD dt)` (the band the sampled input and the fixed-step FE resolve,
-//! [`super::guards::MIN_STEPS_PER_PERIOD`] steps per period), and at least as many as bring
+//! [`crate::fe::guards::MIN_STEPS_PER_PERIOD`] steps per period), and at least as many as bring
 //! the truncated static tip share `|R|` under [`MODAL_TIP_RESIDUAL`] of the static tip
 //! deflection `(K^-1 b)_tip`. The tip is the quantity reported; the effective modal mass
 //! (which governs the root shear, not reported) converges much more slowly for a cantilever
 //! (about `0.4 / N` left after N modes) and would not change the tip.
 
-use super::boom::DampedBoom;
-use super::guards::MIN_STEPS_PER_PERIOD;
-use super::system::SampledInput;
+use super::drive::drive;
+use super::stepper::FixedStepper;
 use crate::error::NumericalError;
+use crate::fe::boom::DampedBoom;
+use crate::fe::guards::MIN_STEPS_PER_PERIOD;
+use crate::fe::system::SampledInput;
 use crate::lti::LinearSystem;
 use nalgebra::{DMatrix, DVector};
 
@@ -39,29 +41,33 @@ pub fn retained_modes(boom: &DampedBoom, dt: f64) -> usize {
     let w = &boom.modes.basis.angular_frequency;
     let cutoff = 2.0 * std::f64::consts::PI / (MIN_STEPS_PER_PERIOD * dt);
     let by_frequency = w.iter().take_while(|&&wi| wi < cutoff).count();
-    let (total, shares) = static_tip_shares(boom);
-    let mut residual = total;
-    let mut by_tip = shares.len();
-    for (k, share) in shares.iter().enumerate() {
-        residual -= share;
-        if residual.abs() <= MODAL_TIP_RESIDUAL * total.abs() {
-            by_tip = k + 1;
-            break;
+    let by_tip = match static_tip_shares(boom) {
+        Ok((total, shares)) => {
+            let mut residual = total;
+            let mut by_tip = shares.len();
+            for (k, share) in shares.iter().enumerate() {
+                residual -= share;
+                if residual.abs() <= MODAL_TIP_RESIDUAL * total.abs() {
+                    by_tip = k + 1;
+                    break;
+                }
+            }
+            by_tip
         }
-    }
+        // K does not factorise (nor could the modes be solved): keep them all, and let
+        // `ModalStepper::new` report the failing pivot
+        Err(_) => w.len(),
+    };
     by_frequency.max(by_tip).clamp(1, w.len())
 }
 
 /// `(K^-1 b)_tip` for the one-way load `b = -M_fa 1_a`, and each solved mode's share
-/// `phi_i(tip) g_i / w_i^2`.
-fn static_tip_shares(boom: &DampedBoom) -> (f64, Vec<f64>) {
+/// `phi_i(tip) g_i / w_i^2`; an error with the failing pivot if `K` does not factorise.
+fn static_tip_shares(boom: &DampedBoom) -> Result<(f64, Vec<f64>), NumericalError> {
     let beam = &boom.beam;
     let tip = beam.mesh.tip_dof();
     let load: Vec<f64> = beam.rigid_inertia.iter().map(|r| -r).collect();
-    let total = beam
-        .static_deflection(&load)
-        .map(|u| u[tip])
-        .unwrap_or(f64::NAN);
+    let total = beam.static_deflection(&load)?[tip];
     let shares = boom
         .modes
         .basis
@@ -73,7 +79,7 @@ fn static_tip_shares(boom: &DampedBoom) -> (f64, Vec<f64>) {
             phi[tip] * g / (w * w)
         })
         .collect();
-    (total, shares)
+    Ok((total, shares))
 }
 
 /// Exact per-mode recursion of the one-way boom, input `s = y2''` (m/s^2), tip output.
@@ -97,11 +103,12 @@ impl ModalStepper {
         let basis = &boom.modes.basis;
         let modes = modes.min(basis.shapes.len());
         let tip = boom.beam.mesh.tip_dof();
-        let (total, shares) = static_tip_shares(boom);
+        let (total, shares) = static_tip_shares(boom)?;
         if !total.is_finite() {
-            return Err(NumericalError::NotPositiveDefinite {
-                matrix: "beam stiffness K".into(),
-                index: 0,
+            return Err(NumericalError::Diverged {
+                time: 0.0,
+                step: 0,
+                detail: format!("static tip deflection (K^-1 b)_tip = {total}"),
             });
         }
         let load: Vec<f64> = boom.beam.rigid_inertia.iter().map(|r| -r).collect();
@@ -196,29 +203,40 @@ impl ModalStepper {
     }
 }
 
+impl FixedStepper for ModalStepper {
+    /// Nothing to choose: the one output, the tip, is checked.
+    type Watch = ();
+
+    fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    fn step_to(&mut self, s_left: f64) {
+        self.step(self.s, s_left);
+    }
+
+    fn set_input(&mut self, s_right: f64) {
+        self.s = s_right;
+    }
+
+    fn check_step(&self, (): ()) -> Result<(), String> {
+        if self.tip_rel().is_finite() {
+            Ok(())
+        } else {
+            Err("modal tip is not finite".into())
+        }
+    }
+}
+
 /// Tip history on the input's grid (k = 0..=steps) by modal superposition with `modes`
-/// modes (see [`retained_modes`]).
+/// modes (see [`retained_modes`]), in the one loop [`drive()`].
 pub fn integrate_modal(
     boom: &DampedBoom,
     modes: usize,
     input: &SampledInput,
 ) -> Result<Vec<f64>, NumericalError> {
     let mut stepper = ModalStepper::new(boom, modes, input.dt)?;
-    stepper.set_input(input.right[0]);
     let mut tip = Vec::with_capacity(input.steps() + 1);
-    tip.push(stepper.tip_rel());
-    for k in 1..=input.steps() {
-        stepper.step(input.right[k - 1], input.left[k]);
-        stepper.set_input(input.right[k]);
-        let x = stepper.tip_rel();
-        if !x.is_finite() {
-            return Err(NumericalError::Diverged {
-                time: k as f64 * input.dt,
-                step: k,
-                detail: "modal tip is not finite".into(),
-            });
-        }
-        tip.push(x);
-    }
+    drive(&mut stepper, input, (), |_, s| tip.push(s.tip_rel()))?;
     Ok(tip)
 }

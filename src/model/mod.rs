@@ -1,5 +1,6 @@
 //! Model files: serde types ([`ModelFile`]), validated SI model ([`Model`]), loading.
 
+mod assumption;
 mod file;
 mod load;
 mod multibody;

@@ -19,9 +19,9 @@
 
 use serde::Serialize;
 
+use super::assumption::Assumption;
 use super::file::MultibodyFile;
 use super::param::Param;
-use super::validated::Assumption;
 use crate::error::InputError;
 
 /// The validated `[multibody]` section, SI.

@@ -2,6 +2,8 @@
 
 use serde::Serialize;
 
+pub use super::assumption::Assumption;
+
 use super::file::ModelFile;
 use crate::error::InputError;
 
@@ -132,17 +134,6 @@ pub struct SimulationDefaults {
     pub duration: f64,
     /// Number of cantilever modes.
     pub modes: usize,
-}
-
-/// An assumed value and its reason, as flagged in the model file.
-#[derive(Debug, Clone, Serialize)]
-pub struct Assumption {
-    /// Dotted key, e.g. `suspension.fixed_end_mass_kg`.
-    pub field: String,
-    /// Value in the unit of the key.
-    pub value: f64,
-    /// Reason given in the file.
-    pub reason: String,
 }
 
 /// A validated sprayer model (SI units).

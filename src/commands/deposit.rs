@@ -13,7 +13,7 @@ pub fn execute(args: &DepositArgs) -> Result<(), Error> {
     }
     if let Some(dir) = &args.out {
         let files = boomdyn::output::deposit::deposit_files(&outcome.deposit, &outcome.summary)?;
-        boomdyn::output::deposit::write_folder(dir, &files)?;
+        boomdyn::output::write_folder(dir, &files)?;
     }
     match args.format {
         Format::Json => println!(

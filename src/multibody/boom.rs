@@ -32,7 +32,6 @@
 //! ratios of the same Rayleigh law.
 
 use crate::error::{Error, NumericalError};
-use crate::fe::element::{element_mass, MassKind};
 use crate::fe::{beam_modes_lowest, BeamMesh, ProfileCholesky, SymmetricProfile};
 
 use super::layout::BoomsLayout;
@@ -97,22 +96,8 @@ impl BoomOperator {
     pub fn new(layout: &BoomsLayout, dt: f64, gravity: f64) -> Result<Self, Error> {
         let mesh = layout.mesh();
         let beam = mesh.assemble();
-        let n = mesh.dofs();
-        let h = mesh.element_length();
         // b1 = M_fa 1_a (assembled), b2 = M_fa r_a with r = d on w, 1 on slopes
-        let m_e = element_mass(&mesh.section, h, MassKind::Consistent);
-        let mut b2 = vec![0.0; n];
-        for e in 0..mesh.elements {
-            let d0 = layout.root_offset_m + e as f64 * h;
-            let rigid = [d0, 1.0, d0 + h, 1.0];
-            for (a, dof) in mesh.element_dofs(e).into_iter().enumerate() {
-                if let Some(i) = dof {
-                    for (b, r) in rigid.iter().enumerate() {
-                        b2[i] += m_e[(a, b)] * r;
-                    }
-                }
-            }
-        }
+        let b2 = layout.roll_inertia_load(&mesh);
         let b1 = beam.rigid_inertia.clone();
         let alpha = layout.rayleigh_alpha;
         let beta = layout.rayleigh_beta;

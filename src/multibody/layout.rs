@@ -166,6 +166,28 @@ impl BoomsLayout {
             mass_kind: MassKind::Consistent,
         }
     }
+
+    /// The consistent-mass load of a unit frame roll acceleration on one boom's clamped DOFs,
+    /// `M_fa r_a` with the rigid roll shape `r = d` on the deflections (`d` the lateral distance
+    /// from the frame's roll axis, from `root_offset_m` to `root_offset_m + length_m`) and `1`
+    /// on the slopes, assembled element by element (the root node's share included), kg m.
+    pub fn roll_inertia_load(&self, mesh: &BeamMesh) -> Vec<f64> {
+        let h = mesh.element_length();
+        let m_e = crate::fe::element::element_mass(&mesh.section, h, MassKind::Consistent);
+        let mut load = vec![0.0; mesh.dofs()];
+        for e in 0..mesh.elements {
+            let d0 = self.root_offset_m + e as f64 * h;
+            let rigid = [d0, 1.0, d0 + h, 1.0];
+            for (a, dof) in mesh.element_dofs(e).into_iter().enumerate() {
+                if let Some(i) = dof {
+                    for (b, r) in rigid.iter().enumerate() {
+                        load[i] += m_e[(a, b)] * r;
+                    }
+                }
+            }
+        }
+        load
+    }
 }
 
 /// The resolved multibody model (summary.json `layout`).

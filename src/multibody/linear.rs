@@ -56,7 +56,6 @@ use crate::closed_form::LinearSystem;
 use crate::error::{Error, NumericalError};
 use crate::excitation::PiecewiseLinear;
 use crate::fe::beam_modes_lowest;
-use crate::fe::element::{element_mass, MassKind};
 
 /// Index of the chassis heave in `q`.
 pub const HEAVE: usize = 0;
@@ -130,20 +129,7 @@ fn boom_block(layout: &Layout) -> Result<BoomBlock, Error> {
     let mesh = booms.mesh();
     let beam = mesh.assemble();
     let n = mesh.dofs();
-    let h = mesh.element_length();
-    let m_e = element_mass(&mesh.section, h, MassKind::Consistent);
-    let mut b2 = vec![0.0; n];
-    for e in 0..mesh.elements {
-        let d0 = booms.root_offset_m + e as f64 * h;
-        let rigid = [d0, 1.0, d0 + h, 1.0];
-        for (a, dof) in mesh.element_dofs(e).into_iter().enumerate() {
-            if let Some(i) = dof {
-                for (b, r) in rigid.iter().enumerate() {
-                    b2[i] += m_e[(a, b)] * r;
-                }
-            }
-        }
-    }
+    let b2 = booms.roll_inertia_load(&mesh);
     let b1 = beam.rigid_inertia.clone();
     let (alpha, beta) = (booms.rayleigh_alpha, booms.rayleigh_beta);
     let dense = |p: &crate::fe::SymmetricProfile| Mat::from_fn(n, n, |i, j| p.get(i, j));

@@ -1,15 +1,13 @@
 //! Outputs of `boomdyn deposit`: `deposit.csv` (the dose grid, wide), the field heat map
-//! (`field.svg`, `field.png`), the lateral CV profile (`cv_profile.svg`), `summary.json`, and
-//! the atomic folder writer they go through.
+//! (`field.svg`, `field.png`), the lateral CV profile (`cv_profile.svg`) and `summary.json`,
+//! written through the shared atomic folder writer ([`crate::output::write_folder`]).
 
-mod folder;
 mod font;
 mod heatmap;
 mod profile;
 mod table;
 mod text;
 
-pub use folder::write_folder;
 pub use heatmap::field_pictures;
 pub use profile::cv_profile_svg;
 pub use table::deposit_csv;

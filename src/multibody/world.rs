@@ -133,6 +133,9 @@ pub struct DriveWorld {
     steps: usize,
     roll_locked: bool,
     last_forces: [f64; 4],
+    /// Free-DOF static sag and its tip value (the datum of every boom output).
+    static_deflection: Vec<f64>,
+    static_tip: f64,
 }
 
 impl std::fmt::Debug for DriveWorld {
@@ -353,7 +356,11 @@ impl DriveWorld {
             steps: 0,
             roll_locked,
             last_forces: [0.0; 4],
+            static_deflection: Vec::new(),
+            static_tip: 0.0,
         };
+        out.static_deflection = out.boom.deflection(&out.boom.static_state(1.0));
+        out.static_tip = out.boom.static_tip();
         out.last_forces = out.tyre_forces()?;
         Ok(out)
     }
@@ -605,7 +612,7 @@ impl DriveWorld {
             self.boom.deflection(&self.booms[0]),
             self.boom.deflection(&self.booms[1]),
         ];
-        let u0 = self.boom.deflection(&self.boom.static_state(1.0));
+        let u0 = &self.static_deflection;
         ys.iter()
             .map(|&y| {
                 let rigid = pose.transform_point(Vector::new(0.0, y, 0.0)).z - self.mount0.z;
@@ -629,7 +636,7 @@ impl DriveWorld {
         let pose = self.body(self.frame).position();
         let (nf_z, _) = self.frame_axes();
         let reach = self.boom.root_offset() + self.boom.length();
-        let static_tip = self.boom.static_tip();
+        let static_tip = self.static_tip;
         let mut tip_abs = [0.0; 2];
         let mut tip_rel = [0.0; 2];
         for (i, sigma) in [(0usize, 1.0), (1, -1.0)] {

@@ -562,7 +562,12 @@ pub struct DriveArgs {
     #[arg(long, value_name = "FILE")]
     pub model: Option<PathBuf>,
     /// Forward speed, km/h.
-    #[arg(long, value_name = "KMH", default_value_t = 4.0, allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "KMH",
+        default_value_t = 4.0,
+        allow_hyphen_values = true
+    )]
     pub speed: f64,
     /// Road.
     #[arg(long, value_enum, default_value_t = TerrainKind::Block)]
@@ -601,10 +606,20 @@ pub struct DriveArgs {
     #[arg(long, value_name = "N")]
     pub boom_modes: Option<usize>,
     /// Time step, s.
-    #[arg(long, value_name = "S", default_value_t = 1e-3, allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 1e-3,
+        allow_hyphen_values = true
+    )]
     pub dt: f64,
     /// Simulated duration, s.
-    #[arg(long, value_name = "S", default_value_t = 5.0, allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 5.0,
+        allow_hyphen_values = true
+    )]
     pub duration: f64,
     /// Folder for drive.csv, nozzles.csv and summary.json (created if needed).
     #[arg(long, value_name = "DIR")]
@@ -663,16 +678,16 @@ impl DriveArgs {
                 seed: self.seed,
                 correlated: self.correlated,
             },
-            TerrainKind::File => TerrainChoice::File(self.terrain_file.clone().ok_or_else(
-                || {
+            TerrainKind::File => {
+                TerrainChoice::File(self.terrain_file.clone().ok_or_else(|| {
                     InputError::invalid(
                         "command line",
                         "--terrain-file",
                         "(none)",
                         "--terrain file needs --terrain-file FILE",
                     )
-                },
-            )?),
+                })?)
+            }
         };
         if self.solver == DriveSolverArg::Linear {
             return Err(InputError::invalid(

@@ -37,7 +37,10 @@ fn debug_static() {
     o.duration = 0.01;
     let r = drive(Box::new(FlatRoad), &o);
     for s in r.samples.iter().take(4) {
-        eprintln!("{:.3e} {:.3e} {:.3e} {:.3e} {:?}", s.heave, s.pitch, s.frame_z, s.tip_rel[0], s.wheel_force);
+        eprintln!(
+            "{:.3e} {:.3e} {:.3e} {:.3e} {:?}",
+            s.heave, s.pitch, s.frame_z, s.tip_rel[0], s.wheel_force
+        );
     }
 }
 

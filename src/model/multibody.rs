@@ -71,10 +71,18 @@ impl Multibody {
             let field = format!("multibody.{key}");
             let (v, reason) = match p {
                 Some(p) => (p.value(), p.assumption().map(str::to_string)),
-                None => (default, Some(format!("default (not reported by the paper): {why}"))),
+                None => (
+                    default,
+                    Some(format!("default (not reported by the paper): {why}")),
+                ),
             };
             if !v.is_finite() {
-                return Err(InputError::invalid(source, &field, v, "must be a finite number"));
+                return Err(InputError::invalid(
+                    source,
+                    &field,
+                    v,
+                    "must be a finite number",
+                ));
             }
             let ok = match sign {
                 Sign::Positive => v > 0.0,

@@ -350,8 +350,7 @@ impl Model {
             duration: check_duration(source, "simulation.duration_s", m.duration_s)?,
             modes: check_modes(source, "simulation.modes", m.modes)?,
         };
-        let multibody =
-            super::multibody::Multibody::from_file(&file.multibody, source)?;
+        let multibody = super::multibody::Multibody::from_file(&file.multibody, source)?;
         Ok(Model {
             name: file.name.clone(),
             source: source.to_string(),

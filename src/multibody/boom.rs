@@ -291,9 +291,8 @@ impl BoomOperator {
     pub fn end_step(&self, s: &mut BoomState, specific_force: f64, roll_acceleration: f64) {
         let dt = self.dt;
         for i in 0..s.w.len() {
-            let a_new = s.y[i]
-                - self.s1[i] * specific_force
-                - s.sigma * self.s2[i] * roll_acceleration;
+            let a_new =
+                s.y[i] - self.s1[i] * specific_force - s.sigma * self.s2[i] * roll_acceleration;
             s.w[i] += dt * s.v[i] + 0.25 * dt * dt * (s.a[i] + a_new);
             s.v[i] += 0.5 * dt * (s.a[i] + a_new);
             s.a[i] = a_new;
@@ -360,7 +359,12 @@ impl BoomOperator {
             }
             Operators::Modal { stiffness, .. } => (
                 0.5 * dot(&s.v, &s.v),
-                0.5 * s.w.iter().zip(stiffness).map(|(q, k)| k * q * q).sum::<f64>(),
+                0.5 * s
+                    .w
+                    .iter()
+                    .zip(stiffness)
+                    .map(|(q, k)| k * q * q)
+                    .sum::<f64>(),
             ),
         };
         (

@@ -71,10 +71,7 @@ impl DriveOptions {
                 src,
                 "--duration",
                 self.duration,
-                format!(
-                    "duration / dt must not exceed {} steps",
-                    MAX_DRIVE_STEPS
-                ),
+                format!("duration / dt must not exceed {} steps", MAX_DRIVE_STEPS),
             ));
         }
         Ok(())
@@ -82,7 +79,11 @@ impl DriveOptions {
 }
 
 /// The paper's block (model file `[obstacle]`) under `side`, validated against the wheel.
-pub fn block_road(model: &Model, layout: &Layout, side: BlockSide) -> Result<BlockRoad, InputError> {
+pub fn block_road(
+    model: &Model,
+    layout: &Layout,
+    side: BlockSide,
+) -> Result<BlockRoad, InputError> {
     let h = model.obstacle.height;
     let front = &layout.wheels[0];
     let clearance = front.hub_m[2];
@@ -271,7 +272,10 @@ pub fn run_layout(
             let f = samples.iter().map(|s| s.wheel_force[i]);
             let peak = f.clone().fold(f64::NEG_INFINITY, f64::max);
             let airborne = samples.iter().filter(|s| s.wheel_force[i] <= 0.0).count() as f64 * dt;
-            let first = samples.iter().find(|s| s.wheel_force[i] <= 0.0).map(|s| s.t);
+            let first = samples
+                .iter()
+                .find(|s| s.wheel_force[i] <= 0.0)
+                .map(|s| s.t);
             (
                 name.to_string(),
                 WheelSummary {

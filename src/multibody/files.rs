@@ -94,7 +94,11 @@ pub fn summary_text(r: &DriveResult) -> String {
             t.max, t.t_max, t.min, t.t_min
         );
     }
-    let _ = writeln!(out, "roll       max {:+.5} rad, min {:+.5} rad", s.roll.max, s.roll.min);
+    let _ = writeln!(
+        out,
+        "roll       max {:+.5} rad, min {:+.5} rad",
+        s.roll.max, s.roll.min
+    );
     for (name, w) in &s.wheels {
         let _ = writeln!(
             out,

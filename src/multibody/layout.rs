@@ -436,15 +436,27 @@ mod tests {
             let g = GRAVITY;
             let total: f64 = layout.wheels.iter().map(|w| w.static_load_n).sum();
             let whole = model.sprayer.total_mass * g;
-            assert!((total - whole).abs() <= TOTAL_LOAD_TOL * whole, "{total} vs {whole}");
+            assert!(
+                (total - whole).abs() <= TOTAL_LOAD_TOL * whole,
+                "{total} vs {whole}"
+            );
             let front = layout.wheels[0].static_load_n + layout.wheels[1].static_load_n;
             let m1g = model.sprayer.front_axle_mass * g;
-            assert!((front - m1g).abs() <= FRONT_LOAD_TOL * m1g, "{front} vs {m1g}");
+            assert!(
+                (front - m1g).abs() <= FRONT_LOAD_TOL * m1g,
+                "{front} vs {m1g}"
+            );
             // and the bodies' own weights put the same loads on the axles
             let (f_bodies, r_bodies) = axle_loads_from_bodies(&layout);
-            assert!((f_bodies - front).abs() <= FRONT_LOAD_TOL * m1g, "{f_bodies}");
+            assert!(
+                (f_bodies - front).abs() <= FRONT_LOAD_TOL * m1g,
+                "{f_bodies}"
+            );
             let rear = total - front;
-            assert!((r_bodies - rear).abs() <= TOTAL_LOAD_TOL * whole, "{r_bodies}");
+            assert!(
+                (r_bodies - rear).abs() <= TOTAL_LOAD_TOL * whole,
+                "{r_bodies}"
+            );
         }
     }
 

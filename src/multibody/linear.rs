@@ -495,22 +495,42 @@ impl LinearModel {
                     what: "road input record".into(),
                     detail: e.to_string(),
                 })?;
-            if record.values().iter().all(|&v| v == 0.0) {
-                inputs.push(record);
+            inputs.push(record);
+        }
+        // wheels with the same input (both tracks alike) share one run: their input columns
+        // are summed, which keeps a symmetric input's response symmetric to rounding
+        let mut done = [false; 4];
+        for w in 0..4 {
+            if done[w] {
+                continue;
+            }
+            let group: Vec<usize> = (w..4)
+                .filter(|&v| {
+                    !done[v]
+                        && inputs[v].times() == inputs[w].times()
+                        && inputs[v].values() == inputs[w].values()
+                })
+                .collect();
+            for &v in &group {
+                done[v] = true;
+            }
+            if inputs[w].values().iter().all(|&v| v == 0.0) {
                 continue;
             }
             let mut b = DVector::<f64>::zeros(2 * n);
-            for i in 0..n {
-                b[i] = minv_cu[(i, w)];
-                b[n + i] = self.road_stiffness[(i, w)] - c_minv_cu[(i, w)];
-            }
             let mut d = DVector::<f64>::zeros(p_out);
-            for v in 0..4 {
-                let mut s = 0.0;
-                for j in 0..n {
-                    s += self.hub_rows[(v, j)] * minv_cu[(j, w)];
+            for &g in &group {
+                for i in 0..n {
+                    b[i] += minv_cu[(i, g)];
+                    b[n + i] += self.road_stiffness[(i, g)] - c_minv_cu[(i, g)];
                 }
-                d[DISPLACEMENT_OUTPUTS + 4 + v] = s;
+                for v in 0..4 {
+                    let mut s = 0.0;
+                    for j in 0..n {
+                        s += self.hub_rows[(v, j)] * minv_cu[(j, g)];
+                    }
+                    d[DISPLACEMENT_OUTPUTS + 4 + v] += s;
+                }
             }
             let system = LinearSystem {
                 a: a.clone(),
@@ -518,11 +538,10 @@ impl LinearModel {
                 c: c_out.clone(),
                 d,
             };
-            let out = system.record_response(&record, dt, steps)?;
+            let out = system.record_response(&inputs[w], dt, steps)?;
             for (acc, y) in total.iter_mut().zip(out) {
                 *acc += y;
             }
-            inputs.push(record);
         }
         let mut samples = Vec::with_capacity(steps + 1);
         for (k, y) in total.iter().enumerate() {

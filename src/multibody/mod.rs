@@ -9,7 +9,7 @@ pub mod linear;
 
 pub use layout::{BodyLayout, BoomsLayout, FrameLayout, Layout, LayoutOptions, WheelLayout};
 pub mod boom;
-pub mod road;
-pub mod world;
 pub mod drive;
 pub mod files;
+pub mod road;
+pub mod world;

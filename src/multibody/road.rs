@@ -112,7 +112,9 @@ impl BlockRoad {
     fn under(&self, track: Track) -> bool {
         matches!(
             (self.side, track),
-            (BlockSide::Both, _) | (BlockSide::Left, Track::Left) | (BlockSide::Right, Track::Right)
+            (BlockSide::Both, _)
+                | (BlockSide::Left, Track::Left)
+                | (BlockSide::Right, Track::Right)
         )
     }
 }
@@ -170,7 +172,9 @@ impl RoadProfile for HalfSineBump {
     fn height(&self, track: Track, x: f64) -> f64 {
         let under = matches!(
             (self.side, track),
-            (BlockSide::Both, _) | (BlockSide::Left, Track::Left) | (BlockSide::Right, Track::Right)
+            (BlockSide::Both, _)
+                | (BlockSide::Left, Track::Left)
+                | (BlockSide::Right, Track::Right)
         );
         let u = (x - self.start) / self.length;
         if under && (0.0..=1.0).contains(&u) {
@@ -206,7 +210,10 @@ mod tests {
             let x = 0.4 + i as f64 * 0.006;
             let exact = b.envelope(Track::Left, x, 0.45);
             let sampled = Sampled(b).envelope(Track::Left, x, 0.45);
-            assert!((exact - sampled).abs() < SAMPLED_ENVELOPE_TOL, "{x}: {exact} {sampled}");
+            assert!(
+                (exact - sampled).abs() < SAMPLED_ENVELOPE_TOL,
+                "{x}: {exact} {sampled}"
+            );
             assert_eq!(b.envelope(Track::Right, x, 0.45), 0.0);
         }
     }

@@ -323,7 +323,11 @@ impl DriveWorld {
                     w.damping_n_s_per_m
                 },
                 radius: w.radius_m,
-                track: if i % 2 == 0 { Track::Left } else { Track::Right },
+                track: if i % 2 == 0 {
+                    Track::Left
+                } else {
+                    Track::Right
+                },
             }
         });
         let booms = [boom.static_state(1.0), boom.static_state(-1.0)];
@@ -403,7 +407,9 @@ impl DriveWorld {
     }
 
     fn hub(&self, w: &Wheel) -> Vector {
-        self.body(self.chassis).position().transform_point(w.local_hub)
+        self.body(self.chassis)
+            .position()
+            .transform_point(w.local_hub)
     }
 
     /// Tyre forces of the current state, N (vertical, up).
@@ -463,7 +469,11 @@ impl DriveWorld {
         let damp = !self.options.dampers_off;
         let susp = self.preload
             - fl.stiffness_n_per_m * dz
-            - if damp { fl.damping_n_s_per_m * dz_rate } else { 0.0 };
+            - if damp {
+                fl.damping_n_s_per_m * dz_rate
+            } else {
+                0.0
+            };
         let roll_moment = if self.roll_locked {
             0.0
         } else {
@@ -495,7 +505,10 @@ impl DriveWorld {
             let ch = &mut self.world.bodies[self.chassis];
             ch.reset_forces(false);
             ch.reset_torques(false);
-            ch.add_force(Vector::new(0.0, 0.0, -self.layout.chassis.mass_kg * g), false);
+            ch.add_force(
+                Vector::new(0.0, 0.0, -self.layout.chassis.mass_kg * g),
+                false,
+            );
             for (hub, f) in hubs.iter().zip(&forces) {
                 ch.add_force_at_point(Vector::new(0.0, 0.0, *f), *hub, false);
             }
@@ -537,9 +550,15 @@ impl DriveWorld {
         self.prev_mount_acceleration = a;
         self.last_forces = self.tyre_forces()?;
         let sample = self.sample();
-        let finite = [sample.heave, sample.pitch, sample.roll, sample.tip_abs[0], sample.tip_abs[1]]
-            .iter()
-            .all(|v| v.is_finite() && v.abs() < 1e3);
+        let finite = [
+            sample.heave,
+            sample.pitch,
+            sample.roll,
+            sample.tip_abs[0],
+            sample.tip_abs[1],
+        ]
+        .iter()
+        .all(|v| v.is_finite() && v.abs() < 1e3);
         if !finite {
             return Err(NumericalError::Diverged {
                 time: self.time(),

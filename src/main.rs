@@ -262,7 +262,8 @@ fn drive(args: &DriveArgs) -> Result<(), Error> {
     let result = if args.solver == cli::DriveSolverArg::Linear {
         let edges = match &terrain {
             drive::TerrainChoice::Block(_) => {
-                let b = drive::block_road(&model, &layout, boomdyn::multibody::road::BlockSide::Both)?;
+                let b =
+                    drive::block_road(&model, &layout, boomdyn::multibody::road::BlockSide::Both)?;
                 vec![b.leading_edge, b.leading_edge + b.length]
             }
             _ => Vec::new(),
@@ -283,7 +284,9 @@ fn drive(args: &DriveArgs) -> Result<(), Error> {
                 ("summary.json", json.clone().into_bytes()),
             ]
             .into_iter()
-            .chain((!result.nozzle_y.is_empty()).then(|| ("nozzles.csv", files::nozzles_csv(&result))))
+            .chain(
+                (!result.nozzle_y.is_empty()).then(|| ("nozzles.csv", files::nozzles_csv(&result))),
+            )
             .collect::<Vec<_>>(),
         )?;
     }

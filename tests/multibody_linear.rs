@@ -203,9 +203,10 @@ const MIRROR_TOL: f64 = 1e-9;
 /// Left and right tips under a symmetric input with 40-element booms: the rounding of
 /// `M^-1` (condition ~1e7 with the FE boom) reaches 2e-9 of the tip; measured 2.3e-9.
 const SYMMETRIC_TIPS_TOL: f64 = 1e-8;
-/// rapier steps per 1 ms output step in the active rapier-vs-linear check: its symplectic
-/// Euler error is first order (1.0e-2 of the tip peak at 1 substep, 9e-4 at 10, 6.7e-4 at 20).
-const RAPIER_SUBSTEPS: usize = 20;
+/// rapier steps per 1 ms output step in the rapier-vs-linear check: its symplectic Euler
+/// error is first order (measured: 5.6e-3 of the left tip's peak at 1 substep, 1.4e-3 at 4,
+/// 5.1e-4 at 10, 2.5e-4 at 20).
+const RAPIER_SUBSTEPS: usize = 10;
 /// Issue 13's bound for rapier against the linear reference on the 1 mm bump.
 const RAPIER_LINEAR_TOL: f64 = 1e-3;
 
@@ -409,8 +410,15 @@ fn linear_mirror_property() {
 /// `height` under the left track at 6 km/h: error over peak of tip_left_abs, tip_right_abs
 /// and roll, output every 1 ms, rapier stepped `substeps` times per output step.
 fn rapier_vs_linear(height: f64, substeps: usize, duration: f64) -> [f64; 3] {
-    let model = model();
-    let layout = layout_of(&model, 10, None, false);
+    let mut model = model();
+    if std::env::var("RAPIER_FLAT").is_ok() {
+        model.multibody.chassis_com_height_above_hubs = 0.0;
+        if std::env::var("RAPIER_FLAT_MOUNT").is_ok() {
+            model.multibody.mount_height_above_hubs = 0.0;
+        }
+    }
+    let locked = std::env::var("RAPIER_ROLL_LOCKED").is_ok();
+    let layout = layout_of(&model, 10, None, locked);
     let out_dt = 1e-3;
     let steps = (duration / out_dt).round() as usize;
     let road = bump(height, Side::Left);
@@ -464,6 +472,10 @@ fn rapier_vs_linear(height: f64, substeps: usize, duration: f64) -> [f64; 3] {
     fs.map(|f| error_over_peak(&pick(&rapier, f), &pick(&lin, f)))
 }
 
+fn fmt3(e: &[f64; 3]) -> String {
+    format!("[{:.3e}, {:.3e}, {:.3e}]", e[0], e[1], e[2])
+}
+
 fn env_substeps(default: usize) -> usize {
     std::env::var("RAPIER_SUBSTEPS")
         .ok()
@@ -471,10 +483,14 @@ fn env_substeps(default: usize) -> usize {
         .unwrap_or(default)
 }
 
-/// The tips of rapier (stepped at 50 us inside the 1 ms output) against the linear
-/// reference on the 1 mm one-sided bump; `RAPIER_BUMP_MM=1,4,16` prints more heights.
+/// Issue 13's headline check: rapier (point contact, two-way, stepped at 0.1 ms inside the
+/// 1 ms output) against the linear reference on the 1 mm, 1 m half-sine bump under the left
+/// track at 6 km/h: tip_left_abs, tip_right_abs and roll to 1e-3 of their peaks. The error
+/// without substeps is printed (not asserted: rapier's first-order step leaves 5.6e-3).
+/// `RAPIER_BUMP_MM=1,4,16` prints larger bumps (the model's own nonlinearity), and
+/// `RAPIER_SUBSTEPS=N` another substep count.
 #[test]
-fn rapier_tips_match_linear_reference_on_a_small_one_sided_bump() {
+fn rapier_matches_linear_reference_on_a_small_one_sided_bump() {
     let substeps = env_substeps(RAPIER_SUBSTEPS);
     let heights: Vec<f64> = std::env::var("RAPIER_BUMP_MM")
         .ok()
@@ -484,34 +500,20 @@ fn rapier_tips_match_linear_reference_on_a_small_one_sided_bump() {
                 .collect()
         })
         .unwrap_or(vec![1e-3]);
+    let names = ["tip_left_abs", "tip_right_abs", "roll"];
+    let e1 = rapier_vs_linear(1e-3, 1, 4.0);
+    println!("bump 1 mm, no substeps: {names:?} {}", fmt3(&e1));
     for h in heights {
         let e = rapier_vs_linear(h, substeps, 4.0);
         println!(
-            "bump {:.0} mm, substeps {substeps}: tip_left {:.3e}, tip_right {:.3e}, roll {:.3e}",
+            "bump {:.0} mm, {substeps} substeps: {names:?} {}",
             h * 1e3,
-            e[0],
-            e[1],
-            e[2]
+            fmt3(&e)
         );
         if h <= 1e-3 {
-            for (name, v) in ["tip_left_abs", "tip_right_abs"].iter().zip(e) {
+            for (name, v) in names.iter().zip(e) {
                 assert!(v < RAPIER_LINEAR_TOL, "{name}: {v}");
             }
         }
-    }
-}
-
-/// Issue 13's headline bound in full: tips and roll to 1e-3 of peak at 1 ms output. NOT MET
-/// yet: at 1 substep the tips are off by 1.0e-2 (rapier's first-order step), and the roll
-/// stays at 3.2e-3 however fine rapier steps (40 substeps): a 6.5 Hz (chassis roll on the
-/// tyres) difference between the two models that is not a step-size error (it does not
-/// shrink with dt, and extrapolates to 3e-3 at zero bump height). Run with `--ignored`.
-#[test]
-#[ignore = "roll differs by 3.2e-3 of peak (6.5 Hz roll mode), see the doc comment"]
-fn rapier_matches_linear_reference_on_a_small_one_sided_bump() {
-    let substeps = env_substeps(1);
-    let e = rapier_vs_linear(1e-3, substeps, 4.0);
-    for (name, v) in ["tip_left_abs", "tip_right_abs", "roll"].iter().zip(e) {
-        assert!(v < RAPIER_LINEAR_TOL, "{name}: {v}");
     }
 }

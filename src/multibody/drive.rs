@@ -258,7 +258,9 @@ pub fn run_layout(
         }
     }
     progress(steps, steps);
-    Ok(summarize(model, layout, terrain, options, samples, nozzle_y, nozzles))
+    Ok(summarize(
+        model, layout, terrain, options, samples, nozzle_y, nozzles,
+    ))
 }
 
 /// The summary of sampled histories (any solver).
@@ -354,10 +356,24 @@ pub fn run_linear(
     }
     let steps = (options.duration / options.world.dt).round() as usize;
     let lin = super::linear::LinearModel::from_layout(layout)?;
-    let samples = lin.respond(road, options.world.speed, options.world.dt, steps, breakpoints_x)?;
+    let samples = lin.respond(
+        road,
+        options.world.speed,
+        options.world.dt,
+        steps,
+        breakpoints_x,
+    )?;
     let mut options = options.clone();
     options.world.coupling = BoomCoupling::TwoWay;
-    Ok(summarize(model, layout, terrain, &options, samples, Vec::new(), Vec::new()))
+    Ok(summarize(
+        model,
+        layout,
+        terrain,
+        &options,
+        samples,
+        Vec::new(),
+        Vec::new(),
+    ))
 }
 
 /// Which road a drive crosses.

@@ -556,7 +556,7 @@ impl DriveWorld {
             if two_way {
                 let known = boom_force + dm * g * nf_z.z;
                 let horizontal = a_prev - nf_z * nf_z.dot(a_prev);
-                fr.add_force_at_point(nf_z * known + horizontal * dm, mount, false);
+                fr.add_force_at_point(nf_z * known - horizontal * dm, mount, false);
                 fr.add_torque(nf_x * boom_moment, false);
             }
         }

@@ -5,6 +5,9 @@
 //! - massless booms (density x 1e-9): the root carries m2 alone;
 //! - rigid booms (E x 1e6): the root carries m2 plus both booms' mass, 2 rho A L.
 //!
+//! In both the axle's own mass is `m1 - m2 - 2 rho A L` (PHYSICS.md mass bookkeeping: m1 is
+//! the front axle's share of the whole sprayer, booms and m2 included).
+//!
 //! And, away from the limits, Newmark against the adaptive reference on the same system.
 
 use boomdyn::closed_form::{Cascade, CascadeParameters, LinearSystem, PulseEvaluation};
@@ -29,8 +32,8 @@ const DURATION: f64 = 2.0;
 /// coupled system's dense suspension row makes each adaptive step about 8 times dearer.
 const REFERENCE_DURATION: f64 = 1.0;
 
-fn two_dof(p: &CascadeParameters, root_mass: f64) -> LinearSystem {
-    let (m1, c1, k1) = (p.axle_mass, p.axle_damping, p.axle_stiffness);
+fn two_dof(p: &CascadeParameters, axle_mass: f64, root_mass: f64) -> LinearSystem {
+    let (m1, c1, k1) = (axle_mass, p.axle_damping, p.axle_stiffness);
     let (c2, k2) = (p.suspension_damping, p.suspension_stiffness);
     let m2 = root_mass;
     // states y1, v1, y2, v2
@@ -78,7 +81,9 @@ fn check_limit(model: &Model, root_mass: f64) {
     let steps = (DURATION / DT).round() as usize;
     let (_, p) = pulse(model);
     let params = CascadeParameters::from_model(model, 1).unwrap();
-    let exact = two_dof(&params, root_mass)
+    let booms = 2.0 * model.boom.section.mass_per_length() * model.boom.length;
+    let axle_mass = params.axle_mass - params.root_mass - booms;
+    let exact = two_dof(&params, axle_mass, root_mass)
         .pulse_response(p.amplitude, p.duration, DT, steps)
         .unwrap();
     let fe = coupled(model, Solver::Newmark, DURATION);

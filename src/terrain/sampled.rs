@@ -115,9 +115,9 @@ impl SampledTracks {
         let lo = self.x.partition_point(|&s| s < x - radius);
         let hi = self.x.partition_point(|&s| s <= x + radius);
         // vertices within reach
-        for j in lo..hi {
-            let dx = x - self.x[j];
-            y = y.max(h[j] + (r2 - dx * dx).max(0.0).sqrt());
+        for (xj, hj) in self.x[lo..hi].iter().zip(&h[lo..hi]) {
+            let dx = x - xj;
+            y = y.max(hj + (r2 - dx * dx).max(0.0).sqrt());
         }
         // segment faces: those overlapping [x - R, x + R]
         let first = lo.saturating_sub(1);

@@ -410,15 +410,8 @@ fn linear_mirror_property() {
 /// `height` under the left track at 6 km/h: error over peak of tip_left_abs, tip_right_abs
 /// and roll, output every 1 ms, rapier stepped `substeps` times per output step.
 fn rapier_vs_linear(height: f64, substeps: usize, duration: f64) -> [f64; 3] {
-    let mut model = model();
-    if std::env::var("RAPIER_FLAT").is_ok() {
-        model.multibody.chassis_com_height_above_hubs = 0.0;
-        if std::env::var("RAPIER_FLAT_MOUNT").is_ok() {
-            model.multibody.mount_height_above_hubs = 0.0;
-        }
-    }
-    let locked = std::env::var("RAPIER_ROLL_LOCKED").is_ok();
-    let layout = layout_of(&model, 10, None, locked);
+    let model = model();
+    let layout = layout_of(&model, 10, None, false);
     let out_dt = 1e-3;
     let steps = (duration / out_dt).round() as usize;
     let road = bump(height, Side::Left);
@@ -442,30 +435,6 @@ fn rapier_vs_linear(height: f64, substeps: usize, duration: f64) -> [f64; 3] {
             s = world.step().unwrap();
         }
         rapier.push(s);
-    }
-    if let Ok(path) = std::env::var("RAPIER_LINEAR_DUMP") {
-        let mut text = String::from("t,roll_r,roll_l,tipl_r,tipl_l,tipr_r,tipr_l,heave_r,heave_l,pitch_r,pitch_l,fz_r,fz_l,froll_r,froll_l\n");
-        for (a, b) in rapier.iter().zip(&lin) {
-            text += &format!(
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
-                b.t,
-                a.roll,
-                b.roll,
-                a.tip_abs[0],
-                b.tip_abs[0],
-                a.tip_abs[1],
-                b.tip_abs[1],
-                a.heave,
-                b.heave,
-                a.pitch,
-                b.pitch,
-                a.frame_z,
-                b.frame_z,
-                a.frame_roll,
-                b.frame_roll
-            );
-        }
-        std::fs::write(path, text).unwrap();
     }
     let pick = |v: &[Sample], f: fn(&Sample) -> f64| v.iter().map(f).collect::<Vec<f64>>();
     let fs: [fn(&Sample) -> f64; 3] = [|s| s.tip_abs[0], |s| s.tip_abs[1], |s| s.roll];
@@ -516,4 +485,55 @@ fn rapier_matches_linear_reference_on_a_small_one_sided_bump() {
             }
         }
     }
+}
+
+// ---------------------------------------------------------------------------------------
+// the coupled 1-D run's mass bookkeeping
+
+/// `run --coupling coupled` with rapier's literal tyre force would count the booms' and m2's
+/// inertia twice: refused with exit 2, naming the option, writing nothing.
+#[test]
+fn coupled_run_refuses_the_double_counting_excitation() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let output = assert_cmd::Command::cargo_bin("boomdyn")
+        .unwrap()
+        .args(["run", "--method", "fe", "--coupling", "coupled"])
+        .args(["--excitation", "rapier-tyre-force", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        err.contains("--excitation") && err.contains("twice"),
+        "{err}"
+    );
+    assert!(!out.exists());
+}
+
+/// A model whose boom frame and booms outweigh the front axle's share cannot be laid out as
+/// the coupled chain: an input error naming the field.
+#[test]
+fn coupled_axle_mass_must_stay_positive() {
+    use boomdyn::closed_form::CascadeParameters;
+    use boomdyn::fe::boom::DampedBoom;
+    use boomdyn::fe::coupled::{coupled_axle_mass, coupled_system};
+    use boomdyn::fe::{BeamMesh, DampingModel, MassKind};
+    let mut model = model();
+    let mesh = BeamMesh {
+        length: model.boom.length,
+        elements: 10,
+        section: model.boom.section,
+        mass_kind: MassKind::Consistent,
+    };
+    let boom = DampedBoom::new(mesh, DampingModel::default(), model.boom.damping_ratio).unwrap();
+    let p = CascadeParameters::from_model(&model, 1).unwrap();
+    let booms = 2.0 * model.boom.section.mass_per_length() * model.boom.length;
+    let m = coupled_axle_mass(&boom, &p).unwrap();
+    assert!((m - (p.axle_mass - p.root_mass - booms)).abs() < 1e-9);
+    model.suspension.fixed_end_mass = p.axle_mass;
+    let p = CascadeParameters::from_model(&model, 1).unwrap();
+    let e = coupled_system(&boom, &p).unwrap_err().to_string();
+    assert!(e.contains("sprayer.front_axle_mass_kg"), "{e}");
 }

@@ -334,8 +334,8 @@ pub fn summarize(
     }
 }
 
-/// The linear reference ([`super::linear`]) on the same grid: point contact only; no nozzle
-/// heights (the reference reports the contract's drive.csv columns).
+/// The linear reference ([`super::linear`]) on the same grid: point contact only; the nozzle
+/// heights are its outputs at the nozzles (rigid frame motion plus the Hermite deflection).
 pub fn run_linear(
     model: &Model,
     layout: &Layout,
@@ -356,12 +356,14 @@ pub fn run_linear(
     }
     let steps = (options.duration / options.world.dt).round() as usize;
     let lin = super::linear::LinearModel::from_layout(layout)?;
-    let samples = lin.respond(
+    let nozzle_y = nozzle_positions(layout);
+    let (samples, nozzles) = lin.respond_with_axis(
         road,
         options.world.speed,
         options.world.dt,
         steps,
         breakpoints_x,
+        &nozzle_y,
     )?;
     let mut options = options.clone();
     options.world.coupling = BoomCoupling::TwoWay;
@@ -371,8 +373,8 @@ pub fn run_linear(
         terrain,
         &options,
         samples,
-        Vec::new(),
-        Vec::new(),
+        nozzle_y,
+        nozzles,
     ))
 }
 

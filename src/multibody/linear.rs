@@ -102,6 +102,14 @@ pub struct LinearModel {
     tyres: [(f64, f64); 4],
     /// Hub x at t = 0, m, and the track of each wheel.
     hub_x: [f64; 4],
+    /// Rigid rows of the frame's axis height at lateral y: `[heave + pitch arm + lift, roll]`
+    /// coefficients (the roll coefficient multiplies y).
+    pitch_arm: f64,
+    /// Lateral offset of the boom roots, m.
+    root_offset: f64,
+    /// Boom mesh and, for modal booms, the shapes (to evaluate the deflection at a nozzle).
+    mesh: crate::fe::BeamMesh,
+    shapes: Option<Vec<Vec<f64>>>,
 }
 
 /// Wheel i's track (contract order: front_left, front_right, rear_left, rear_right).
@@ -123,6 +131,8 @@ struct BoomBlock {
     b2: Vec<f64>,
     /// Tip deflection per coordinate.
     tip: Vec<f64>,
+    /// Modal shapes over the FE DOFs (`None` for full FE).
+    shapes: Option<Vec<Vec<f64>>>,
 }
 
 fn boom_block(layout: &Layout) -> Result<BoomBlock, Error> {
@@ -160,6 +170,7 @@ fn boom_block(layout: &Layout) -> Result<BoomBlock, Error> {
                 b1,
                 b2,
                 tip,
+                shapes: None,
             })
         }
         Some(count) => {
@@ -180,6 +191,7 @@ fn boom_block(layout: &Layout) -> Result<BoomBlock, Error> {
                 b1: project(&b1),
                 b2: project(&b2),
                 tip: basis.shapes.iter().map(|phi| phi[mesh.tip_dof()]).collect(),
+                shapes: Some(basis.shapes.clone()),
             })
         }
     }
@@ -384,7 +396,64 @@ impl LinearModel {
             static_loads,
             tyres,
             hub_x,
+            pitch_arm,
+            root_offset: layout.booms.root_offset_m,
+            mesh: layout.booms.mesh(),
+            shapes: boom.shapes,
         })
+    }
+
+    /// The output row over q of the boom axis's vertical displacement at lateral `y` (m,
+    /// world at rest): the frame's rigid motion plus, outside the centre section, the elastic
+    /// deflection by the Hermite shape functions of the FE boom (PHYSICS.md; the contract's
+    /// nozzle value).
+    pub fn axis_row(&self, y: f64) -> Vec<f64> {
+        let n = self.dofs();
+        let mut row = vec![0.0; n];
+        row[HEAVE] = 1.0;
+        row[PITCH] = self.pitch_arm;
+        row[FRAME_LIFT] = 1.0;
+        row[ROLL] = y;
+        if let Some(p) = self.frame_roll {
+            row[p] = y;
+        }
+        let yr = self.root_offset;
+        if y.abs() < yr {
+            return row;
+        }
+        let side = if y > 0.0 { 0 } else { 1 };
+        let o = self.boom_start + side * self.boom_dofs;
+        let mesh = &self.mesh;
+        let s = (y.abs() - yr).min(mesh.length);
+        let h = mesh.element_length();
+        let e = ((s / h).floor() as usize).min(mesh.elements - 1);
+        let xi = ((s - e as f64 * h) / h).clamp(0.0, 1.0);
+        let (x2, x3) = (xi * xi, xi * xi * xi);
+        let shape = [
+            1.0 - 3.0 * x2 + 2.0 * x3,
+            h * (xi - 2.0 * x2 + x3),
+            3.0 * x2 - 2.0 * x3,
+            h * (x3 - x2),
+        ];
+        let mut fe = vec![0.0; mesh.dofs()];
+        for (k, dof) in mesh.element_dofs(e).into_iter().enumerate() {
+            if let Some(i) = dof {
+                fe[i] = shape[k];
+            }
+        }
+        match &self.shapes {
+            None => {
+                for (i, v) in fe.iter().enumerate() {
+                    row[o + i] = *v;
+                }
+            }
+            Some(shapes) => {
+                for (m, phi) in shapes.iter().enumerate() {
+                    row[o + m] = phi.iter().zip(&fe).map(|(a, b)| a * b).sum();
+                }
+            }
+        }
+        row
     }
 
     /// Number of generalised coordinates.
@@ -437,6 +506,22 @@ impl LinearModel {
         steps: usize,
         breakpoints_x: &[f64],
     ) -> Result<Vec<Sample>, Error> {
+        Ok(self
+            .respond_with_axis(road, speed, dt, steps, breakpoints_x, &[])?
+            .0)
+    }
+
+    /// As [`Self::respond`], with the boom axis's displacement at each lateral position of
+    /// `axis_y` (m) per step (`[step][k]`, the contract's nozzle values).
+    pub fn respond_with_axis(
+        &self,
+        road: &dyn RoadProfile,
+        speed: f64,
+        dt: f64,
+        steps: usize,
+        breakpoints_x: &[f64],
+        axis_y: &[f64],
+    ) -> Result<(Vec<Sample>, Vec<Vec<f64>>), Error> {
         let n = self.dofs();
         let minv = self
             .mass
@@ -456,8 +541,14 @@ impl LinearModel {
             }
         }
         // outputs: displacements, hub heights, hub rates (J M^-1 (p + C_u u))
-        let p_out = DISPLACEMENT_OUTPUTS + 8;
+        let axis0 = DISPLACEMENT_OUTPUTS + 8;
+        let p_out = axis0 + axis_y.len();
         let mut c_out = DMatrix::<f64>::zeros(p_out, 2 * n);
+        for (k, &y) in axis_y.iter().enumerate() {
+            for (j, v) in self.axis_row(y).into_iter().enumerate() {
+                c_out[(axis0 + k, j)] = v;
+            }
+        }
         for j in 0..n {
             for r in 0..DISPLACEMENT_OUTPUTS {
                 c_out[(r, j)] = self.outputs[(r, j)];
@@ -544,6 +635,10 @@ impl LinearModel {
             }
         }
         let mut samples = Vec::with_capacity(steps + 1);
+        let axis: Vec<Vec<f64>> = total
+            .iter()
+            .map(|y| (0..axis_y.len()).map(|k| y[axis0 + k]).collect())
+            .collect();
         for (k, y) in total.iter().enumerate() {
             let t = k as f64 * dt;
             let mut wheel_force = [0.0; 4];
@@ -569,7 +664,7 @@ impl LinearModel {
                 wheel_force,
             });
         }
-        Ok(samples)
+        Ok((samples, axis))
     }
 }
 
@@ -613,6 +708,33 @@ mod tests {
                 }
             }
             assert!(m.mass.llt(Side::Lower).is_ok());
+        }
+    }
+
+    #[test]
+    fn axis_row_at_the_tips_is_the_tip_output_full_and_modal() {
+        let model = crate::model::load_model(None).unwrap();
+        for modes in [None, Some(4)] {
+            let options = LayoutOptions {
+                elements: 6,
+                boom_modes: modes,
+                roll_locked: false,
+            };
+            let lay = Layout::from_model(&model, &options).unwrap();
+            let m = LinearModel::from_layout(&lay).unwrap();
+            let reach = lay.booms.root_offset_m + lay.booms.length_m;
+            for (k, y) in [(0usize, reach), (1, -reach)] {
+                let row = m.axis_row(y);
+                for (j, v) in row.iter().enumerate() {
+                    assert!(
+                        (v - m.outputs[(5 + k, j)]).abs() < ALGEBRA_TOL,
+                        "{modes:?} {y} {j}"
+                    );
+                }
+            }
+            // the centre section moves rigidly: no elastic coefficient
+            let row = m.axis_row(0.5);
+            assert!(row[m.boom_start..].iter().all(|&v| v == 0.0));
         }
     }
 

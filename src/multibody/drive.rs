@@ -368,13 +368,7 @@ pub fn run_linear(
     let mut options = options.clone();
     options.world.coupling = BoomCoupling::TwoWay;
     Ok(summarize(
-        model,
-        layout,
-        terrain,
-        &options,
-        samples,
-        nozzle_y,
-        nozzles,
+        model, layout, terrain, &options, samples, nozzle_y, nozzles,
     ))
 }
 

@@ -411,7 +411,12 @@ fn linear_mirror_property() {
 /// and roll, output every 1 ms, rapier stepped `substeps` times per output step.
 fn rapier_vs_linear(height: f64, substeps: usize, duration: f64) -> [f64; 3] {
     let model = model();
-    let layout = layout_of(&model, 10, None, false);
+    // 10 elements keep the test fast; RAPIER_ELEMENTS=40 runs the default mesh
+    let elements = std::env::var("RAPIER_ELEMENTS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(10);
+    let layout = layout_of(&model, elements, None, false);
     let out_dt = 1e-3;
     let steps = (duration / out_dt).round() as usize;
     let road = bump(height, Side::Left);

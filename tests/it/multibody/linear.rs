@@ -501,8 +501,7 @@ fn rapier_matches_linear_reference_on_a_small_one_sided_bump() {
 fn coupled_run_refuses_the_double_counting_excitation() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
-    let output = assert_cmd::Command::cargo_bin("boomdyn")
-        .unwrap()
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_boomdyn"))
         .args(["run", "--method", "fe", "--coupling", "coupled"])
         .args(["--excitation", "rapier-tyre-force", "--out"])
         .arg(&out)

@@ -621,7 +621,7 @@ impl DriveWorld {
                 }
                 let i = if y > 0.0 { 0 } else { 1 };
                 let s = (y.abs() - yr).min(self.boom.length());
-                rigid + nf_z.z * self.boom.deflection_at(&u[i], s) - self.boom.deflection_at(&u0, s)
+                rigid + nf_z.z * self.boom.deflection_at(&u[i], s) - self.boom.deflection_at(u0, s)
             })
             .collect()
     }

@@ -1,6 +1,6 @@
 //! The lowest modes of `K phi = w^2 M phi` by shift-invert Lanczos (shift 0) with full
 //! reorthogonalisation: linear in the mesh, where the dense solver of
-//! [`crate::fe::modal::solve_modes`] (kept as the test oracle) is cubic.
+//! [`super::dense::solve_modes`] (kept as the test oracle) is cubic.
 //!
 //! The operator `A = K^-1 M` is self-adjoint in the `M` inner product `<x, y> = x^T M y`, and
 //! its eigenvalues `mu_i = 1 / w_i^2` are largest for the lowest modes, which a Krylov space

@@ -25,5 +25,5 @@ pub use history::AxleHistory;
 pub use layout::MassLayout;
 pub use summary::{AxleSummary, CrossingSummary};
 pub use terrain::{StepBlock, Terrain, TerrainContact};
-pub use tyre::TyreLaw;
+pub use tyre::{check_static_deflections, TyreLaw};
 pub use world::{AxleForces, ChassisWorld, WorldOptions};

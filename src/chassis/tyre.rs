@@ -59,6 +59,52 @@ impl TyreLaw {
     }
 }
 
+/// Checks the static tyre deflections `[front, rear]` (one tyre each, m) of a model: an
+/// overflowing load is the mass's fault (`sprayer.mass_kg`); a deflection of half the wheel
+/// radius or more means a tyre too soft for its load (its stiffness field is named).
+pub fn check_static_deflections(
+    model: &crate::model::Model,
+    deflections: [f64; 2],
+) -> Result<(), crate::error::InputError> {
+    use crate::error::InputError;
+    let c = &model.chassis;
+    let radius = c.wheel_radius;
+    let fields = [
+        (
+            "sprayer.tyre_stiffness_n_per_m",
+            model.sprayer.tyre_stiffness,
+        ),
+        ("chassis.rear_tyre_stiffness_n_per_m", c.rear_tyre_stiffness),
+    ];
+    for (deflection, (field, value)) in deflections.into_iter().zip(fields) {
+        if !deflection.is_finite() {
+            // an overflowing load: the masses are at fault, not the tyre
+            return Err(InputError::invalid(
+                &model.source,
+                "sprayer.mass_kg",
+                model.sprayer.total_mass,
+                "the static axle loads (mass times gravity, shared by the axles) are not \
+                 finite numbers: the mass is out of range",
+            ));
+        }
+        if deflection >= 0.5 * radius {
+            return Err(InputError::invalid(
+                &model.source,
+                field,
+                value,
+                format!(
+                    "the static tyre deflection {deflection:.4} m (the axle's static load from \
+                     sprayer.mass_kg = {} kg over this stiffness) must stay below half the \
+                     wheel radius chassis.wheel_radius_m = {radius} m: the tyre is too soft \
+                     for the load, or the mass too large",
+                    model.sprayer.total_mass
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -115,43 +115,7 @@ impl ChassisWorld {
         let rear_law = TyreLaw::per_wheel_of_axle(c.rear_tyre_stiffness, c.rear_tyre_damping);
         let front_deflection = front_law.static_deflection(0.5 * layout.front_static_load());
         let rear_deflection = rear_law.static_deflection(0.5 * layout.rear_static_load());
-        for (deflection, field, value) in [
-            (
-                front_deflection,
-                "sprayer.tyre_stiffness_n_per_m",
-                model.sprayer.tyre_stiffness,
-            ),
-            (
-                rear_deflection,
-                "chassis.rear_tyre_stiffness_n_per_m",
-                c.rear_tyre_stiffness,
-            ),
-        ] {
-            if !deflection.is_finite() || !layout.front_static_load().is_finite() {
-                // an overflowing load: the masses are at fault, not the tyre
-                return Err(InputError::invalid(
-                    &model.source,
-                    "sprayer.mass_kg",
-                    model.sprayer.total_mass,
-                    "the static axle loads (mass times gravity, shared by the axles) are not \
-                     finite numbers: the mass is out of range",
-                ));
-            }
-            if deflection >= 0.5 * radius {
-                return Err(InputError::invalid(
-                    &model.source,
-                    field,
-                    value,
-                    format!(
-                        "the static tyre deflection {deflection:.4} m (the axle's static load from \
-                         sprayer.mass_kg = {} kg over this stiffness) must stay below half the \
-                         wheel radius chassis.wheel_radius_m = {radius} m: the tyre is too soft \
-                         for the load, or the mass too large",
-                        model.sprayer.total_mass
-                    ),
-                ));
-            }
-        }
+        super::tyre::check_static_deflections(model, [front_deflection, rear_deflection])?;
         let front_height = radius - front_deflection;
         let rear_height = radius - rear_deflection;
         let h = model.obstacle.height;

@@ -285,31 +285,7 @@ impl Layout {
         let rear_law = (0.5 * c.rear_tyre_stiffness, 0.5 * c.rear_tyre_damping);
         let front_deflection = 0.5 * front_load / front_law.0;
         let rear_deflection = 0.5 * rear_load / rear_law.0;
-        for (deflection, field, value) in [
-            (
-                front_deflection,
-                "sprayer.tyre_stiffness_n_per_m",
-                model.sprayer.tyre_stiffness,
-            ),
-            (
-                rear_deflection,
-                "chassis.rear_tyre_stiffness_n_per_m",
-                c.rear_tyre_stiffness,
-            ),
-        ] {
-            if deflection >= 0.5 * radius {
-                return Err(InputError::invalid(
-                    src,
-                    field,
-                    value,
-                    format!(
-                        "the static tyre deflection {deflection:.4} m must stay below half the \
-                         wheel radius chassis.wheel_radius_m = {radius} m"
-                    ),
-                )
-                .into());
-            }
-        }
+        crate::chassis::check_static_deflections(model, [front_deflection, rear_deflection])?;
         let z_front = radius - front_deflection;
         let z_rear = radius - rear_deflection;
         let hub_line = |x: f64| z_front + (z_front - z_rear) * x / l;

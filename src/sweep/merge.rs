@@ -116,14 +116,7 @@ pub fn merge_shards(dir: &Path) -> Result<MergeReport, Error> {
     for k in 0..n {
         let shard = Shard { index: k, count: n };
         let p = dir.join(shard.csv_name(true));
-        let f = std::fs::File::open(&p).map_err(|source| InputError::Read {
-            file: p.clone(),
-            source,
-        })?;
-        let mut r = csv::ReaderBuilder::new()
-            .has_headers(false)
-            .flexible(true)
-            .from_reader(BufReader::new(f));
+        let mut r = open_shard(&p)?;
         let mut h = csv::ByteRecord::new();
         if !matches!(r.read_byte_record(&mut h), Ok(true)) || h != expected_header {
             return Err(refuse(&p, "its header is not the sweep header".into()));
@@ -136,14 +129,7 @@ pub fn merge_shards(dir: &Path) -> Result<MergeReport, Error> {
         if pass {
             for reader in readers.iter_mut() {
                 let p = reader.0.clone();
-                let f = std::fs::File::open(&p).map_err(|source| InputError::Read {
-                    file: p.clone(),
-                    source,
-                })?;
-                let mut r = csv::ReaderBuilder::new()
-                    .has_headers(false)
-                    .flexible(true)
-                    .from_reader(BufReader::new(f));
+                let mut r = open_shard(&p)?;
                 r.read_byte_record(&mut record).ok();
                 reader.1 = r;
             }
@@ -228,4 +214,16 @@ pub fn merge_shards(dir: &Path) -> Result<MergeReport, Error> {
         }
     }
     unreachable!("the second pass returns")
+}
+
+/// A shard file opened as header-less, flexible CSV (the header is checked by the caller).
+fn open_shard(p: &std::path::Path) -> Result<csv::Reader<BufReader<std::fs::File>>, InputError> {
+    let f = std::fs::File::open(p).map_err(|source| InputError::Read {
+        file: p.to_path_buf(),
+        source,
+    })?;
+    Ok(csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(BufReader::new(f)))
 }

@@ -20,11 +20,11 @@ use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criteri
 use std::hint::black_box;
 
 use boomdyn::closed_form::CascadeParameters;
-use boomdyn::fe::adaptive::{integrate_adaptive, AdaptiveDrive, REFERENCE_RTOL};
-use boomdyn::fe::boom::DampedBoom;
-use boomdyn::fe::coupled::coupled_system;
-use boomdyn::fe::modal_stepper::ModalStepper;
-use boomdyn::fe::one_way::one_way_system;
+use boomdyn::fe::coupled_system;
+use boomdyn::fe::integrate::{integrate_adaptive, AdaptiveDrive, REFERENCE_RTOL};
+use boomdyn::fe::one_way_system;
+use boomdyn::fe::DampedBoom;
+use boomdyn::fe::ModalStepper;
 use boomdyn::fe::{
     beam_modes, beam_modes_lowest, DampingModel, LinearDynamics, NewmarkParameters, NewmarkStepper,
 };

@@ -448,7 +448,7 @@ impl RunArgs {
                 SolverArg::Hht => Solver::Hht {
                     alpha: self
                         .hht_alpha
-                        .unwrap_or(boomdyn::fe::newmark::DEFAULT_HHT_ALPHA),
+                        .unwrap_or(boomdyn::fe::integrate::DEFAULT_HHT_ALPHA),
                 },
                 SolverArg::Diffsol => Solver::diffsol(),
                 SolverArg::Modal => Solver::Modal,

@@ -62,10 +62,10 @@ fn closed_form_stepper_does_not_allocate() {
 #[test]
 fn fe_newmark_and_hht_steps_do_not_allocate() {
     use boomdyn::closed_form::CascadeParameters;
-    use boomdyn::fe::boom::DampedBoom;
-    use boomdyn::fe::coupled::coupled_system;
-    use boomdyn::fe::modal_stepper::ModalStepper;
-    use boomdyn::fe::one_way::one_way_system;
+    use boomdyn::fe::coupled_system;
+    use boomdyn::fe::one_way_system;
+    use boomdyn::fe::DampedBoom;
+    use boomdyn::fe::ModalStepper;
     use boomdyn::fe::{DampingModel, NewmarkParameters, NewmarkStepper};
     let model = boomdyn::model::load_model(None).unwrap();
     let boom = DampedBoom::new(

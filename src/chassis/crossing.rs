@@ -106,7 +106,7 @@ pub const MIN_STABLE_STEPS_PER_BOUNCE: f64 = 2.0;
 
 /// The guard on the rapier step against each axle's bounce on its tyres,
 /// `f = sqrt(k / m) / (2 pi)` with the axle's static load as mass: a warning below
-/// [`MIN_STEPS_PER_BOUNCE`] steps a period, refused below [`MIN_STABLE_STEPS_PER_BOUNCE`]
+/// `MIN_STEPS_PER_BOUNCE` steps a period, refused below `MIN_STABLE_STEPS_PER_BOUNCE`
 /// (and a step longer than the duration is refused).
 pub fn step_warnings(model: &Model, config: &CrossingConfig) -> Result<Vec<String>, InputError> {
     config.validate()?;

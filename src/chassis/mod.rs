@@ -1,22 +1,22 @@
 //! The rigid-body chassis in rapier: the sprayer on compliant tyres drives over the obstacle,
 //! and the tyre force on the front axle replaces the paper's RecurDyn pulse (sec. 2.3).
 //!
-//! - [`layout`]: mass distribution (front load `m1 g`, pitch inertia `M1 a b`).
-//! - [`terrain`]: ground and step block, contacts of the undeformed tyre circle.
-//! - [`tyre`]: the radial spring-damper tyre law (paper's k1, c1 per wheel).
-//! - [`world`]: the rapier world and one step.
-//! - [`history`]: one axle's sampled force and displacement histories.
-//! - [`crossing`]: the driven crossing sampled into those histories (a [`Crossing`]; the run
+//! - `layout`: mass distribution (front load `m1 g`, pitch inertia `M1 a b`).
+//! - `terrain`: ground and step block, contacts of the undeformed tyre circle.
+//! - `tyre`: the radial spring-damper tyre law (paper's k1, c1 per wheel).
+//! - `world`: the rapier world and one step.
+//! - `history`: one axle's sampled force and displacement histories.
+//! - `crossing`: the driven crossing sampled into those histories (a [`Crossing`]; the run
 //!   layer turns it into an excitation).
-//! - [`summary`]: peak, impulse and duration per axle.
+//! - `summary`: peak, impulse and duration per axle.
 
-pub mod crossing;
-pub mod history;
-pub mod layout;
-pub mod summary;
-pub mod terrain;
-pub mod tyre;
-pub mod world;
+pub(crate) mod crossing;
+pub(crate) mod history;
+pub(crate) mod layout;
+pub(crate) mod summary;
+pub(crate) mod terrain;
+pub(crate) mod tyre;
+pub(crate) mod world;
 
 pub use crossing::{
     run_crossing, step_warnings, Crossing, CrossingConfig, CROSSING_BYTES_PER_SAMPLE, DEFAULT_DT,

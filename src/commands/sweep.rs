@@ -43,7 +43,7 @@ pub fn execute(args: &SweepArgs) -> Result<(), Error> {
     )?;
     // the sample cap of `run`: one case's histories must fit the stated budget
     boomdyn::grid::TimeGrid::check_samples(cl, "--dt", dt, duration)?;
-    let max_elements = boomdyn::fe::boom::MAX_ELEMENTS;
+    let max_elements = boomdyn::fe::MAX_ELEMENTS;
     if !(1..=max_elements).contains(&args.elements) {
         return Err(InputError::invalid(
             cl,

@@ -147,7 +147,7 @@ impl BeamMesh {
 
 impl ClampedBeam {
     /// Static deflection under the load `f`: `K u = f`, by statics
-    /// ([`super::linalg::cantilever_flexibility`]: the factorised `K` loses about `eps (L /
+    /// (`super::linalg::cantilever_flexibility`: the factorised `K` loses about `eps (L /
     /// h)^4` of a smooth deflection, 20 % at 10 000 elements).
     pub fn static_deflection(&self, f: &[f64]) -> Result<Vec<f64>, crate::NumericalError> {
         let mut u = f.to_vec();

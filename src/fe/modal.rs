@@ -63,7 +63,7 @@ pub fn beam_modes(beam: &ClampedBeam) -> Result<BeamModes, NumericalError> {
 
 /// The lowest `count` modes of a clamped beam by shift-invert Lanczos
 /// ([`super::eigen::lanczos::lowest_modes`]: linear in the mesh) with `K^-1` by statics
-/// ([`super::linalg::cantilever_flexibility`]: no loss of digits at any mesh), refined, signed
+/// (`super::linalg::cantilever_flexibility`: no loss of digits at any mesh), refined, signed
 /// and with participation factors exactly as [`beam_modes`] (the dense oracle).
 pub fn beam_modes_lowest(beam: &ClampedBeam, count: usize) -> Result<BeamModes, NumericalError> {
     let count = count.min(beam.mass.order());

@@ -1,7 +1,7 @@
 //! One flexible boom in the floating frame of the boom frame, stepped by Newmark's average
 //! acceleration rule with its reaction on the frame condensed into an effective mass.
 //!
-//! The boom is the clamped FE cantilever of [`crate::fe::mesh`] (Hermite elements, eq. 9 of
+//! The boom is the clamped FE cantilever of `crate::fe::mesh` (Hermite elements, eq. 9 of
 //! the seed paper discretised); `w` is its elastic deflection in the frame (free DOFs, up
 //! positive). The frame's motion moves the boom's root rigidly: a point at lateral distance
 //! `d = y_r + s` from the frame's centre line rises by `z + sigma d phi` (sigma = +1 for the
@@ -9,7 +9,7 @@
 //!
 //! `M w'' + C w' + K w = -b1 (A + g_z) - sigma b2 phi''`,
 //!
-//! `b1 = M_fa 1_a` (the rigid-translation shape, root included: see [`crate::fe::mesh`]) and
+//! `b1 = M_fa 1_a` (the rigid-translation shape, root included: see `crate::fe::mesh`) and
 //! `b2 = M_fa r_a`, `r` = `d` on the deflection DOFs and 1 on the slopes (the rigid-roll
 //! shape), `A` the mount's acceleration along the frame's z axis, `g_z` gravity along it.
 //! The boom acts back on the frame through its elastic inertia: a vertical force

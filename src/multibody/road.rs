@@ -12,7 +12,7 @@
 //!   the road (as `boomdyn obstacle` has it, but with a vertical force: PHYSICS.md).
 //!
 //! The tyre deflection is `delta = h_eff(x) - (z_hub - R)`; the force is vertical,
-//! `F = max(0, k delta + c delta')`, pushing only (the tyre law of [`crate::chassis::tyre`]
+//! `F = max(0, k delta + c delta')`, pushing only (the tyre law of `crate::chassis::tyre`
 //! with a vertical normal).
 
 pub use crate::terrain::Track;

@@ -374,8 +374,8 @@ fn deeply_nested_model_text_is_an_error_not_a_stack_overflow() {
 
 #[test]
 fn item2_a_diffsol_run_beyond_the_memory_budget_is_refused_before_it_allocates() {
-    use boomdyn::fe::adaptive::{probe_bytes, ADAPTIVE_MEMORY_BUDGET_BYTES};
-    use boomdyn::fe::simulate::simulate;
+    use boomdyn::fe::integrate::{probe_bytes, ADAPTIVE_MEMORY_BUDGET_BYTES};
+    use boomdyn::fe::simulate;
     use boomdyn::fe::{FeRequest, Solver};
     // 5000 elements: 2 DOFs per node, 2 states per DOF, 4 cascade states
     let nstates = 4 * 5000 + 4;

@@ -114,7 +114,7 @@ pub struct BandedBordered {
 
 impl BandedBordered {
     /// Converts a profile matrix; `None` if it is not a band of half-bandwidth 3 with at most
-    /// [`MAX_BORDER`] dense trailing rows.
+    /// `MAX_BORDER` dense trailing rows.
     pub fn from_profile(a: &SymmetricProfile) -> Option<Self> {
         let band = split(a)?;
         Some(Self::from_entries(a.order(), band, |i, j| a.get(i, j)))

@@ -1,16 +1,17 @@
-//! Sparse symmetric linear algebra for the FE matrices: [`profile`] (skyline storage and its
-//! Cholesky factor `A = L L^T`), [`banded`] (constant-band `L D L^T` and the bordered band
-//! of the coupled system, the kernels of the Newmark step) and [`cantilever_flexibility`]
+//! Sparse symmetric linear algebra for the FE matrices: `profile` (skyline storage and its
+//! Cholesky factor `A = L L^T`), `banded` (constant-band `L D L^T` and the bordered band
+//! of the coupled system, the kernels of the Newmark step) and `cantilever_flexibility`
 //! (the clamped cantilever's `K^-1` by statics, exact at the nodes and free of the
 //! `eps (L/h)^4` loss of a factorised `K`). A failed factorisation is a [`FactorError`]
-//! ([`error`]) carrying the matrix and the failing pivot index; it converts into
+//! (`error`) carrying the matrix and the failing pivot index; it converts into
 //! [`crate::NumericalError::NotPositiveDefinite`] at the fe boundary.
 
-pub mod banded;
-pub mod cantilever_flexibility;
-pub mod error;
-pub mod profile;
+pub(crate) mod banded;
+pub(crate) mod cantilever_flexibility;
+pub(crate) mod error;
+pub(crate) mod profile;
 
 pub use banded::{BandVector, BandedBordered, BandedLdl};
+pub use cantilever_flexibility::CantileverFlexibility;
 pub use error::FactorError;
 pub use profile::{ProfileCholesky, SymmetricProfile};

@@ -3,9 +3,9 @@
 //! Newmark and HHT.
 
 use boomdyn::closed_form::CascadeParameters;
-use boomdyn::fe::boom::DampedBoom;
-use boomdyn::fe::coupled::coupled_system;
-use boomdyn::fe::one_way::one_way_system;
+use boomdyn::fe::coupled_system;
+use boomdyn::fe::one_way_system;
+use boomdyn::fe::DampedBoom;
 use boomdyn::fe::{DampingModel, LinearDynamics, NewmarkParameters, NewmarkStepper};
 use boomdyn::model::load_model;
 use boomdyn::reference::UniformCantilever;

@@ -1,7 +1,7 @@
 //! The clamped cantilever's `K^-1` by statics (`fe::linalg::cantilever_flexibility`): it
 //! inverts the assembled Hermite stiffness and gives `P L^3 / (3 E I)` for a tip force.
 
-use boomdyn::fe::linalg::cantilever_flexibility::CantileverFlexibility;
+use boomdyn::fe::linalg::CantileverFlexibility;
 use boomdyn::fe::{BeamMesh, MassKind};
 use boomdyn::model::BeamSection;
 

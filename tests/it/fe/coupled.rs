@@ -12,7 +12,7 @@
 
 use boomdyn::closed_form::{Cascade, CascadeParameters, LinearSystem, PulseEvaluation};
 use boomdyn::excitation::{Excitation, RectangularPulse};
-use boomdyn::fe::simulate::simulate;
+use boomdyn::fe::simulate;
 use boomdyn::fe::{Coupling, FeRequest, Solver};
 use boomdyn::metrics::agreement as compare;
 use boomdyn::model::{load_model, Model, KMH_TO_M_PER_S};

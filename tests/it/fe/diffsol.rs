@@ -4,7 +4,7 @@
 
 use boomdyn::closed_form::{Cascade, CascadeParameters, PulseEvaluation};
 use boomdyn::excitation::{Excitation, RectangularPulse};
-use boomdyn::fe::simulate::simulate;
+use boomdyn::fe::simulate;
 use boomdyn::fe::{FeRequest, Solver};
 use boomdyn::metrics::agreement as compare;
 use boomdyn::model::{load_model, KMH_TO_M_PER_S};

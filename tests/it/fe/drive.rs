@@ -8,7 +8,7 @@ use boomdyn::error::{Error, InputError, NumericalError};
 use boomdyn::excitation::{Excitation, PiecewiseLinear, RectangularPulse};
 use boomdyn::fe::integrate::{drive, FixedStepper};
 use boomdyn::fe::linalg::SymmetricProfile;
-use boomdyn::fe::simulate::simulate;
+use boomdyn::fe::simulate;
 use boomdyn::fe::{Coupling, FeRequest, LinearDynamics, NewmarkParameters, NewmarkStepper};
 use boomdyn::fe::{SampledInput, Solver};
 use boomdyn::model::load_model;
@@ -100,7 +100,7 @@ fn drive_stops_a_diverging_run_at_the_first_step_past_the_limit() {
     let first = (1..=steps)
         .find(|_| {
             by_hand.step(1.0);
-            by_hand.displacement()[0].abs() > boomdyn::fe::newmark::DIVERGENCE_LIMIT
+            by_hand.displacement()[0].abs() > boomdyn::fe::integrate::DIVERGENCE_LIMIT
         })
         .expect("grows past the limit within 4 s");
     let mut stepper = NewmarkStepper::new(unstable_oscillator(), p, dt, 1.0).unwrap();

@@ -1,7 +1,7 @@
 //! The Hermite beam element: symmetric matrices, positive-definite mass, and exactly two
 //! zero-energy modes of a free element (rigid translation and rigid rotation).
 
-use boomdyn::fe::element::{element_mass, element_stiffness, ElementVector, MassKind};
+use boomdyn::fe::{element_mass, element_stiffness, ElementVector, MassKind};
 use boomdyn::reference::UniformCantilever;
 
 /// Relative rounding of the element entries (products of a few numbers).

@@ -4,9 +4,9 @@
 //! element cap; and the cap's accuracy (issue 11, item 6: the factorised `K` lost mode 1 to
 //! +1.2e-4 and put mode 2 below the exact value at 10 000 elements).
 
-use boomdyn::fe::boom::{DampedBoom, MAX_ELEMENTS};
-use boomdyn::fe::modal_stepper::{integrate_modal, retained_modes};
 use boomdyn::fe::{beam_modes, beam_modes_lowest, DampingModel, SampledInput};
+use boomdyn::fe::{integrate_modal, retained_modes};
+use boomdyn::fe::{DampedBoom, MAX_ELEMENTS};
 use boomdyn::reference::UniformCantilever;
 
 /// Lanczos and the dense oracle refine each frequency by the same Rayleigh quotient; the
@@ -203,7 +203,7 @@ fn fe_warnings(elements: usize, solver: &str) -> Vec<String> {
 
 #[test]
 fn a_full_fe_run_above_the_accurate_mesh_warns_and_the_modal_path_does_not() {
-    use boomdyn::fe::guards::FULL_FE_ACCURATE_ELEMENTS;
+    use boomdyn::fe::FULL_FE_ACCURATE_ELEMENTS;
     let rounding = |w: &Vec<String>| w.iter().any(|s| s.contains("rounding"));
     assert!(!rounding(&fe_warnings(
         FULL_FE_ACCURATE_ELEMENTS,
@@ -226,8 +226,8 @@ fn a_full_fe_run_above_the_accurate_mesh_warns_and_the_modal_path_does_not() {
 #[test]
 #[ignore = "diagnostic table, asserts nothing"]
 fn diagnose_the_factorised_stiffness_against_statics() {
-    use boomdyn::fe::eigen::lanczos::lowest_modes;
-    use boomdyn::fe::linalg::cantilever_flexibility::CantileverFlexibility;
+    use boomdyn::fe::eigen::lowest_modes;
+    use boomdyn::fe::linalg::CantileverFlexibility;
     let c = UniformCantilever::type_a();
     let exact: Vec<f64> = (1..=3).map(|i| c.angular_frequency(i)).collect();
     for elements in [40usize, 400, 1000, 4000, 10_000, 20_000] {

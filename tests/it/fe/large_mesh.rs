@@ -2,8 +2,8 @@
 //! dense eigensolver, and a 4000-element boom builds (Rayleigh fit from its lowest modes)
 //! and steps.
 
-use boomdyn::fe::boom::DampedBoom;
-use boomdyn::fe::one_way::one_way_system;
+use boomdyn::fe::one_way_system;
+use boomdyn::fe::DampedBoom;
 use boomdyn::fe::{beam_modes, beam_modes_lowest, DampingModel, NewmarkParameters, NewmarkStepper};
 use boomdyn::reference::UniformCantilever;
 

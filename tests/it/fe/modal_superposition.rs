@@ -3,10 +3,10 @@
 //! the one-way boom: Newmark on all DOFs with the same Rayleigh damping, at a step fine
 //! enough that Newmark's own error is negligible.
 
-use boomdyn::fe::boom::DampedBoom;
-use boomdyn::fe::modal_stepper::{integrate_modal, retained_modes};
-use boomdyn::fe::newmark::integrate;
-use boomdyn::fe::one_way::one_way_system;
+use boomdyn::fe::integrate_newmark as integrate;
+use boomdyn::fe::one_way_system;
+use boomdyn::fe::DampedBoom;
+use boomdyn::fe::{integrate_modal, retained_modes};
 use boomdyn::fe::{DampingModel, NewmarkParameters, SampledInput};
 use boomdyn::reference::UniformCantilever;
 

@@ -521,8 +521,8 @@ fn coupled_run_refuses_the_double_counting_excitation() {
 #[test]
 fn coupled_axle_mass_must_stay_positive() {
     use boomdyn::closed_form::CascadeParameters;
-    use boomdyn::fe::boom::DampedBoom;
-    use boomdyn::fe::coupled::{coupled_axle_mass, coupled_system};
+    use boomdyn::fe::DampedBoom;
+    use boomdyn::fe::{coupled_axle_mass, coupled_system};
     use boomdyn::fe::{BeamMesh, DampingModel, MassKind};
     let mut model = model();
     let mesh = BeamMesh {

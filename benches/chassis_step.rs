@@ -9,7 +9,7 @@ use boomdyn::model::load_model;
 
 fn bench(c: &mut Criterion) {
     let model = load_model(None).unwrap();
-    let speed = 8.0 / 3.6;
+    let speed = boomdyn::model::ForwardSpeed::from_km_h("bench", "speed", 8.0).unwrap();
     let options = WorldOptions {
         speed,
         dt: DEFAULT_DT,

@@ -7,7 +7,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use boomdyn::chassis::CrossingConfig;
 use boomdyn::excitation::{PiecewiseLinear, RecordStart};
 use boomdyn::fe::{Coupling, DampingModel, FeRequest, FrequencyTable, MassKind, Solver};
-use boomdyn::model::{Model, KMH_TO_M_PER_S};
+use boomdyn::model::{ForwardSpeed, Model, KMH_TO_M_PER_S};
 use boomdyn::run::{ExcitationRequest, Method, RapierInput, RunRequest};
 use boomdyn::{Error, InputError};
 
@@ -464,7 +464,7 @@ impl RunArgs {
     pub fn request(&self, model: &Model) -> Result<RunRequest, InputError> {
         let mut r = RunRequest::defaults(model)?;
         if let Some(v) = self.speed {
-            r.speed = v * KMH_TO_M_PER_S;
+            r.speed = ForwardSpeed::from_km_h("command line", "--speed", v)?;
         }
         if let Some(n) = self.modes {
             r.modes = n;
@@ -550,7 +550,7 @@ impl CompareArgs {
     pub fn request(&self, model: &Model, measured_end: f64) -> Result<RunRequest, InputError> {
         let mut r = RunRequest::defaults(model)?;
         if let Some(v) = self.speed {
-            r.speed = v * KMH_TO_M_PER_S;
+            r.speed = ForwardSpeed::from_km_h("command line", "--speed", v)?;
         }
         if let Some(n) = self.modes {
             r.modes = n;
@@ -641,18 +641,10 @@ pub struct ObstacleArgs {
 impl ObstacleArgs {
     /// The validated crossing, with the defaults where an option is absent.
     pub fn config(&self, model: &Model) -> Result<CrossingConfig, InputError> {
-        let speed = self
-            .speed
-            .map_or(model.default_speed, |v| v * KMH_TO_M_PER_S);
-        if !(speed.is_finite() && speed > 0.0) {
-            // checked before the default duration, which divides by it
-            return Err(InputError::invalid(
-                "command line",
-                "--speed",
-                speed / KMH_TO_M_PER_S,
-                "speed must be a finite number > 0 km/h",
-            ));
-        }
+        let speed = match self.speed {
+            Some(v) => ForwardSpeed::from_km_h("command line", "--speed", v)?,
+            None => model.default_speed,
+        };
         let mut c = CrossingConfig::defaults(model, speed);
         if let Some(dt) = self.dt {
             c.dt = dt;
@@ -675,14 +667,59 @@ pub fn with_flag_names(e: Error) -> Error {
             field,
             value,
             rule,
-        }) if source_name == boomdyn::error::REQUEST => Error::Input(InputError::Invalid {
-            source_name: "command line".into(),
-            field: format!("--{}", field.replace('_', "-")),
-            value,
-            rule,
-        }),
+        }) => {
+            let rule = parameters_as_flags(&rule);
+            if source_name == boomdyn::error::REQUEST {
+                Error::Input(InputError::Invalid {
+                    source_name: "command line".into(),
+                    field: flag_name(&field),
+                    value,
+                    rule,
+                })
+            } else {
+                Error::Input(InputError::Invalid {
+                    source_name,
+                    field,
+                    value,
+                    rule,
+                })
+            }
+        }
         other => other,
     }
+}
+
+/// Prints a library warning on stderr, its parameter names as flags.
+pub fn warn(warning: &str) {
+    eprintln!("warning: {}", parameters_as_flags(warning));
+}
+
+/// The flag of a request parameter: `pulse_force` -> `--pulse-force`.
+fn flag_name(parameter: &str) -> String {
+    format!("--{}", parameter.replace('_', "-"))
+}
+
+/// A library text names another request parameter as ``parameter `name` ``; on the command
+/// line that is the flag `--name`.
+pub fn parameters_as_flags(text: &str) -> String {
+    const MARK: &str = "parameter `";
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(i) = rest.find(MARK) {
+        out += &rest[..i];
+        let after = &rest[i + MARK.len()..];
+        match after.find('`') {
+            Some(j) => {
+                out += &flag_name(&after[..j]);
+                rest = &after[j + 1..];
+            }
+            None => {
+                out += &rest[i..];
+                rest = "";
+            }
+        }
+    }
+    out + rest
 }
 
 /// `boomdyn deposit`.

@@ -15,7 +15,7 @@ use crate::error::{Error, InputError};
 use crate::excitation::{Excitation, PiecewiseLinear, RectangularPulse};
 use crate::fe::{FeRequest, FeResponse};
 use crate::grid::{TimeGrid, MEMORY_BUDGET_BYTES};
-use crate::model::{self, Model, KMH_TO_M_PER_S};
+use crate::model::{self, ForwardSpeed, Model};
 use crate::output::{
     ExcitationSummary, MethodSummary, Methods, ModeSummary, Summary, Table, TableView,
 };
@@ -70,7 +70,7 @@ pub enum RapierInput {
 /// one step so that the record covers the run's last sample), at the chassis' default step.
 pub fn rapier_record(
     model: &Model,
-    speed: f64,
+    speed: ForwardSpeed,
     duration: f64,
     input: RapierInput,
 ) -> Result<PiecewiseLinear, Error> {
@@ -98,8 +98,8 @@ pub enum Method {
 /// A validated run request. Speeds in m/s, times in s.
 #[derive(Debug, Clone)]
 pub struct RunRequest {
-    /// Forward speed, m/s.
-    pub speed: f64,
+    /// Forward speed.
+    pub speed: ForwardSpeed,
     /// Excitation.
     pub excitation: ExcitationRequest,
     /// Number of cantilever modes.
@@ -242,14 +242,6 @@ pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
         }
     }
     model::check_modes(src, "modes", request.modes)?;
-    if !(request.speed.is_finite() && request.speed > 0.0) {
-        return Err(InputError::invalid(
-            src,
-            "speed",
-            request.speed / KMH_TO_M_PER_S,
-            "speed must be a finite number > 0 km/h",
-        ));
-    }
     if let ExcitationRequest::Pulse { force: Some(f) } = request.excitation {
         if !f.is_finite() {
             return Err(InputError::invalid(
@@ -321,13 +313,14 @@ pub fn check_mass_bookkeeping(request: &RunRequest) -> Result<(), InputError> {
         } = request.excitation
         {
             return Err(InputError::invalid(
-                "command line",
-                "--excitation",
+                crate::error::REQUEST,
+                "excitation",
                 "rapier-tyre-force",
-                "with --coupling coupled this counts the booms' and m2's inertia twice: rapier's \
-                 tyre force already accelerated them rigidly with the axle, and the coupled \
-                 model adds them again as its own masses (use --excitation rapier, the \
-                 road-equivalent force, or --coupling one-way)",
+                "with parameter `coupling` coupled this counts the booms' and m2's inertia \
+                 twice: rapier's tyre force already accelerated them rigidly with the axle, and \
+                 the coupled model adds them again as its own masses (use parameter \
+                 `excitation` rapier, the road-equivalent force, or parameter `coupling` \
+                 one-way)",
             ));
         }
     }
@@ -430,7 +423,7 @@ pub fn build_excitation(
                         ExcitationRequest::PaperY0 => "paper_y0".into(),
                         _ => "pulse".into(),
                     },
-                    speed_kmh: Some(request.speed / KMH_TO_M_PER_S),
+                    speed_kmh: Some(request.speed.km_h()),
                     pulse_force_n: Some(pulse.amplitude),
                     pulse_duration_s: Some(pulse.duration),
                     file: None,
@@ -453,7 +446,7 @@ pub fn build_excitation(
                     RapierInput::RoadEquivalent => "rapier".into(),
                     RapierInput::TyreForce => "rapier_tyre_force".into(),
                 },
-                speed_kmh: Some(request.speed / KMH_TO_M_PER_S),
+                speed_kmh: Some(request.speed.km_h()),
                 pulse_force_n: None,
                 pulse_duration_s: None,
                 file: None,

@@ -13,7 +13,7 @@ use super::world::{ChassisWorld, WorldOptions};
 use crate::error::{Error, InputError};
 use crate::excitation::PiecewiseLinear;
 use crate::grid::TimeGrid;
-use crate::model::{self, Model, KMH_TO_M_PER_S};
+use crate::model::{self, ForwardSpeed, Model};
 
 /// Default rapier step, s.
 ///
@@ -37,7 +37,7 @@ pub const SETTLE_TIME: f64 = 1.5;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CrossingConfig {
     /// Forward speed, m/s.
-    pub speed: f64,
+    pub speed: ForwardSpeed,
     /// rapier step, s.
     pub dt: f64,
     /// Simulated duration, s.
@@ -48,7 +48,7 @@ pub struct CrossingConfig {
 
 impl CrossingConfig {
     /// The default step and a duration covering both axles' crossings and their decay.
-    pub fn defaults(model: &Model, speed: f64) -> Self {
+    pub fn defaults(model: &Model, speed: ForwardSpeed) -> Self {
         Self {
             speed,
             dt: DEFAULT_DT,
@@ -164,11 +164,11 @@ pub fn step_warnings(model: &Model, config: &CrossingConfig) -> Result<Vec<Strin
 }
 
 /// Time for the rear wheels to clear the block plus [`SETTLE_TIME`], s.
-pub fn default_duration(model: &Model, speed: f64) -> f64 {
+pub fn default_duration(model: &Model, speed: ForwardSpeed) -> f64 {
     let r = model.chassis.wheel_radius;
     let h = model.obstacle.height.min(r);
     let climb = (r * r - (r - h) * (r - h)).sqrt();
-    (model.chassis.wheelbase + 2.0 * climb + model.obstacle.length) / speed + SETTLE_TIME
+    (model.chassis.wheelbase + 2.0 * climb + model.obstacle.length) / speed.m_per_s() + SETTLE_TIME
 }
 
 /// A crossing's histories and summary.
@@ -249,7 +249,7 @@ pub fn run_crossing(model: &Model, config: &CrossingConfig) -> Result<Crossing, 
     let summary = CrossingSummary {
         model: model.name.clone(),
         model_source: model.source.clone(),
-        speed_kmh: config.speed / KMH_TO_M_PER_S,
+        speed_kmh: config.speed.km_h(),
         dt_s: config.dt,
         duration_s: steps as f64 * config.dt,
         with_obstacle: config.with_obstacle,
@@ -259,7 +259,7 @@ pub fn run_crossing(model: &Model, config: &CrossingConfig) -> Result<Crossing, 
         geometric_contact_time_s: world.terrain().block.map(|b| {
             let r = model.chassis.wheel_radius;
             let climb = (r * r - (r - b.height).powi(2)).sqrt();
-            (2.0 * climb + b.length) / config.speed
+            (2.0 * climb + b.length) / config.speed.m_per_s()
         }),
         paper_pulse_duration_s: model.pulse_duration_at(config.speed),
         front: AxleSummary::from_history(&time, &front),

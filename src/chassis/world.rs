@@ -41,7 +41,7 @@ pub const WHEEL_COLLIDER_WIDTH: f64 = 0.2;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WorldOptions {
     /// Forward speed, m/s.
-    pub speed: f64,
+    pub speed: crate::model::ForwardSpeed,
     /// rapier time step, s.
     pub dt: f64,
     /// `false` removes the block (flat ground only), for checks of the static state.
@@ -92,14 +92,6 @@ impl std::fmt::Debug for ChassisWorld {
 pub fn validate_options(options: &WorldOptions) -> Result<(), InputError> {
     let src = crate::error::REQUEST;
     crate::model::check_dt(src, "dt", options.dt)?;
-    if !(options.speed.is_finite() && options.speed > 0.0) {
-        return Err(InputError::invalid(
-            src,
-            "speed",
-            options.speed / crate::model::KMH_TO_M_PER_S,
-            "speed must be a finite number > 0 km/h",
-        ));
-    }
     Ok(())
 }
 
@@ -194,7 +186,7 @@ impl ChassisWorld {
                         | LockedAxes::ROTATION_LOCKED_X
                         | LockedAxes::ROTATION_LOCKED_Y,
                 )
-                .linvel(Vector::new(options.speed, 0.0, 0.0))
+                .linvel(Vector::new(options.speed.m_per_s(), 0.0, 0.0))
                 .can_sleep(false),
         );
         let half_track = 0.5 * c.track;

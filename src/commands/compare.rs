@@ -10,7 +10,7 @@ pub fn execute(args: &CompareArgs) -> Result<(), Error> {
     let request = args.request(&model, measured.end_time())?;
     let result = boomdyn::run::run(&model, &request)?;
     for w in &result.warnings {
-        eprintln!("warning: {w}");
+        crate::cli::warn(w);
     }
     let response = &result.closed_form;
     let comparison =

@@ -9,7 +9,7 @@ use boomdyn::Error;
 pub fn execute(args: &DepositArgs) -> Result<(), Error> {
     let outcome = boomdyn::deposit::run_deposit(&args.request()?)?;
     for w in &outcome.summary.warnings {
-        eprintln!("warning: {w}");
+        crate::cli::warn(w);
     }
     if let Some(dir) = &args.out {
         let files = boomdyn::output::deposit::deposit_files(&outcome.deposit, &outcome.summary)?;

@@ -14,7 +14,7 @@ pub fn execute(args: &ObstacleArgs) -> Result<(), Error> {
     let model = boomdyn::model::load_model(args.model.as_deref())?;
     let config = args.config(&model)?;
     for w in boomdyn::chassis::step_warnings(&model, &config)? {
-        eprintln!("warning: {w}");
+        crate::cli::warn(&w);
     }
     let crossing = boomdyn::chassis::run_crossing(&model, &config)?;
     let json = serde_json::to_string_pretty(&crossing.summary).expect("summary serialises");

@@ -18,11 +18,11 @@ pub fn execute(args: &RunArgs) -> Result<(), Error> {
     let request = args.request(&model)?;
     let result = boomdyn::run::run(&model, &request)?;
     for w in &result.warnings {
-        eprintln!("warning: {w}");
+        crate::cli::warn(w);
     }
     if let Some(report) = &result.summary.fe {
         for w in &report.warnings {
-            eprintln!("warning: {w}");
+            crate::cli::warn(w);
         }
     }
     let json = serde_json::to_string_pretty(&result.summary).expect("summary serialises");

@@ -42,7 +42,7 @@ impl ClosedFormSource {
     /// The model's speed, modes and time grid, the default root offset.
     pub fn defaults(model: &Model) -> Self {
         Self {
-            speed_m_s: model.default_speed,
+            speed_m_s: model.default_speed.m_per_s(),
             modes: model.simulation.modes,
             dt_s: model.simulation.dt,
             duration_s: model.simulation.duration,
@@ -61,11 +61,7 @@ pub fn closed_form_motion(
     crate::model::check_dt(cl, "dt_s", source.dt_s)?;
     crate::model::check_duration(cl, "duration_s", source.duration_s)?;
     crate::model::check_modes(cl, "modes", source.modes)?;
-    if !(source.speed_m_s.is_finite() && source.speed_m_s > 0.0) {
-        return Err(
-            InputError::invalid(cl, "speed_m_s", source.speed_m_s, "must be > 0 m/s").into(),
-        );
-    }
+    let speed = crate::model::ForwardSpeed::from_m_per_s(cl, "speed_m_s", source.speed_m_s)?;
     if !(spacing_m.is_finite() && spacing_m > 0.0) {
         return Err(InputError::invalid(
             super::settings::SETTINGS_SOURCE,
@@ -76,8 +72,8 @@ pub fn closed_form_motion(
         .into());
     }
     let pulse = RectangularPulse {
-        amplitude: model.pulse_force_at(source.speed_m_s)?,
-        duration: model.pulse_duration_at(source.speed_m_s),
+        amplitude: model.pulse_force_at(speed)?,
+        duration: model.pulse_duration_at(speed),
     };
     let steps = (source.duration_s / source.dt_s - 1e-9).ceil().max(1.0) as usize;
     let cascade = Cascade::new(CascadeParameters::from_model(model, source.modes)?);

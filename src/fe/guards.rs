@@ -69,7 +69,7 @@ pub fn rounding_warning(elements: usize, solver: Solver) -> Option<String> {
         format!(
             "{elements} elements: rounding in the stiffness products grows like (L/h)^4 and \
              the transient may be wrong above {FULL_FE_ACCURATE_ELEMENTS} elements (8 % of \
-             the peak tip at 10000 elements with Newmark); use --solver modal, which is \
+             the peak tip at 10000 elements with Newmark); use parameter `solver` modal, which is \
              accurate at any mesh, or fewer elements"
         )
     })

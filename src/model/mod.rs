@@ -5,6 +5,7 @@ mod file;
 mod load;
 mod multibody;
 mod param;
+mod speed;
 mod validated;
 
 pub use file::*;
@@ -13,4 +14,5 @@ pub use load::{
 };
 pub use multibody::Multibody;
 pub use param::Param;
+pub use speed::{ForwardSpeed, SPEED_RULE};
 pub use validated::*;

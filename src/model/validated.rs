@@ -154,7 +154,7 @@ pub struct Model {
     /// Pulse table, speeds strictly increasing.
     pub pulse_table: Vec<PulseEntry>,
     /// Default speed, m/s.
-    pub default_speed: f64,
+    pub default_speed: super::ForwardSpeed,
     /// Chassis geometry.
     pub chassis: Chassis,
     /// Time grid defaults.
@@ -316,9 +316,8 @@ impl Model {
             });
         }
         let dv = c.finite("excitation.default_speed_kmh", e.default_speed_kmh)?;
-        if dv <= 0.0 {
-            return Err(c.err("excitation.default_speed_kmh", dv, "must be > 0"));
-        }
+        let default_speed =
+            super::ForwardSpeed::from_km_h(source, "excitation.default_speed_kmh", dv)?;
         let h = &file.chassis;
         let chassis = Chassis {
             wheel_radius: c.positive("chassis.wheel_radius_m", &h.wheel_radius_m)?,
@@ -350,7 +349,7 @@ impl Model {
             boom,
             obstacle,
             pulse_table,
-            default_speed: dv * KMH_TO_M_PER_S,
+            default_speed,
             chassis,
             simulation,
             multibody,
@@ -362,7 +361,8 @@ impl Model {
     ///
     /// Outside the table's range there is no basis for a value: that is an error (give the
     /// force explicitly instead).
-    pub fn pulse_force_at(&self, speed: f64) -> Result<f64, InputError> {
+    pub fn pulse_force_at(&self, speed: super::ForwardSpeed) -> Result<f64, InputError> {
+        let speed = speed.m_per_s();
         let t = &self.pulse_table;
         let (lo, hi) = (t[0].speed, t[t.len() - 1].speed);
         let tol = 1e-9 * hi;
@@ -373,7 +373,7 @@ impl Model {
                 format!("{:.4} km/h", speed / KMH_TO_M_PER_S),
                 format!(
                     "the pulse table covers {:.4}..{:.4} km/h; give the pulse force explicitly \
-                     (--pulse-force) for other speeds",
+                     (parameter `pulse_force`) for other speeds",
                     lo / KMH_TO_M_PER_S,
                     hi / KMH_TO_M_PER_S
                 ),
@@ -392,8 +392,8 @@ impl Model {
     }
 
     /// Pulse duration t0 = obstacle length / speed, s.
-    pub fn pulse_duration_at(&self, speed: f64) -> f64 {
-        self.obstacle.length / speed
+    pub fn pulse_duration_at(&self, speed: super::ForwardSpeed) -> f64 {
+        self.obstacle.length / speed.m_per_s()
     }
 }
 

@@ -2,11 +2,11 @@
 //! same library call as `boomdyn run`.
 
 use crate::closed_form::{Cascade, CascadeParameters, CascadeResponse, PulseEvaluation};
-use crate::error::Error;
+use crate::error::{Error, InputError};
 use crate::excitation::{Excitation, RectangularPulse};
 use crate::fe::{Coupling, DampingModel, FeRequest, FeResponse, Solver};
 use crate::metrics;
-use crate::model::Model;
+use crate::model::{ForwardSpeed, Model};
 use crate::run::{self, ExcitationRequest, Method, RapierInput, RunRequest, RunResult};
 
 /// Output step of the validation runs, s (the model default).
@@ -52,7 +52,7 @@ pub fn closed_form_case(
     modes: usize,
 ) -> Result<CascadeResponse, Error> {
     let mut request = RunRequest::defaults(model)?;
-    request.speed = speed;
+    request.speed = forward(speed)?;
     request.modes = modes;
     request.dt = DT;
     request.duration = DURATION;
@@ -60,11 +60,16 @@ pub fn closed_form_case(
     Ok(run::run(model, &request)?.closed_form)
 }
 
+/// A report speed (m/s) as the library's validated [`ForwardSpeed`].
+pub fn forward(speed_m_s: f64) -> Result<ForwardSpeed, InputError> {
+    ForwardSpeed::from_m_per_s("report", "speed", speed_m_s)
+}
+
 /// The paper's pulse for a model at a speed (m/s).
 pub fn paper_pulse(model: &Model, speed: f64) -> Result<Excitation, Error> {
     Ok(Excitation::Pulse(RectangularPulse {
-        amplitude: model.pulse_force_at(speed)?,
-        duration: model.pulse_duration_at(speed),
+        amplitude: model.pulse_force_at(forward(speed)?)?,
+        duration: model.pulse_duration_at(forward(speed)?),
     }))
 }
 
@@ -111,7 +116,7 @@ pub fn run_both_at(
     dt: f64,
 ) -> Result<(CascadeResponse, FeResponse), Error> {
     let mut request = RunRequest::defaults(model)?;
-    request.speed = speed;
+    request.speed = forward(speed)?;
     request.modes = modes;
     request.dt = dt;
     request.duration = DURATION;

@@ -127,9 +127,10 @@ pub fn speed(model: &Model, findings: &mut Findings) -> Result<Section, Error> {
                     if v == SPEEDS_KMH[0] {
                         findings.axle_peak_4kmh = y1_peak;
                     }
-                    findings
-                        .pulse_impulses
-                        .push(model.pulse_force_at(speed)? * model.pulse_duration_at(speed));
+                    findings.pulse_impulses.push(
+                        model.pulse_force_at(cases::forward(speed)?)?
+                            * model.pulse_duration_at(cases::forward(speed)?),
+                    );
                 }
                 (Drive::Rapier, Some(mfe)) => {
                     findings.rapier.push((v, m1, m10, mfe, y1_peak));
@@ -544,7 +545,7 @@ pub fn wheel_radius(model: &Model, findings: &mut Findings) -> Result<Section, E
     let mut series = Vec::new();
     for r in WHEEL_RADII_M {
         let m = cases::variant(model, |m| m.chassis.wheel_radius = r);
-        let crossing = run_crossing(&m, &CrossingConfig::defaults(&m, speed))?;
+        let crossing = run_crossing(&m, &CrossingConfig::defaults(&m, cases::forward(speed)?))?;
         let f = &crossing.summary.front;
         let (cf, fe) = cases::run_both(&m, speed, Drive::Rapier, MANY_MODES, FeRequest::default())?;
         let (a, b) = (

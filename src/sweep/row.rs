@@ -4,7 +4,6 @@
 
 use super::method::CaseMetrics;
 use super::spec::Case;
-use crate::model::KMH_TO_M_PER_S;
 
 /// The columns of `sweep.csv`, in order.
 pub const COLUMNS: [&str; 18] = [
@@ -61,7 +60,7 @@ pub fn write_row<W: std::io::Write>(
     w.write_field(&case.section)?;
     let model = &case.model;
     for x in [
-        case.speed / KMH_TO_M_PER_S,
+        case.speed.km_h(),
         case.pulse_force,
         model.boom.length,
         model.boom.section.area,

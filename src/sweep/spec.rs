@@ -23,7 +23,7 @@ use serde::Deserialize;
 
 use crate::error::InputError;
 use crate::model::{
-    parse_model, Model, DEFAULT_MODEL_TOML, DEFAULT_MODEL_TYPE_B_TOML, KMH_TO_M_PER_S,
+    parse_model, ForwardSpeed, Model, DEFAULT_MODEL_TOML, DEFAULT_MODEL_TYPE_B_TOML,
 };
 
 /// Most cases a sweep may have: 2^53, so that every index is exact in the CSV's `case`
@@ -76,8 +76,8 @@ pub struct SweepFile {
 pub struct Case {
     /// Index in the product, from 0.
     pub index: u64,
-    /// Speed, m/s.
-    pub speed: f64,
+    /// Speed.
+    pub speed: ForwardSpeed,
     /// Pulse force, N.
     pub pulse_force: f64,
     /// Section label.
@@ -94,7 +94,7 @@ pub struct SweepSpec {
     /// The base model (every case is a copy with the swept fields replaced).
     pub base: Model,
     /// Speeds, m/s, each with its pulse force, N.
-    pub speeds: Vec<(f64, f64)>,
+    pub speeds: Vec<(ForwardSpeed, f64)>,
     /// Sections.
     pub sections: Vec<NamedSection>,
     /// One-side boom lengths, m.
@@ -124,7 +124,7 @@ impl SweepSpec {
     pub fn case(&self, index: u64) -> Case {
         let mut c = Case {
             index: 0,
-            speed: 0.0,
+            speed: self.speeds[0].0,
             pulse_force: 0.0,
             section: String::new(),
             model: self.base.clone(),
@@ -197,7 +197,7 @@ impl SweepSpec {
             "speeds_m_per_s = {}\npulse_forces_n = {}\nsections = [{}]\nlengths_m = {}\n\
              fixed_end_mass_kg = {}\nsuspension_stiffness_n_per_m = {}\n\
              suspension_damping_n_s_per_m = {}\ncases = {}\nbase_model_fnv1a64 = {:016x}\n",
-            list(&mut self.speeds.iter().map(|s| s.0)),
+            list(&mut self.speeds.iter().map(|s| s.0.m_per_s())),
             list(&mut self.speeds.iter().map(|s| s.1)),
             sections.join(", "),
             list(&mut self.lengths.iter().copied()),
@@ -277,14 +277,14 @@ impl SweepFile {
             }
         }
         let or = |v: &[f64], d: f64| if v.is_empty() { vec![d] } else { v.to_vec() };
-        let speeds = or(
-            &self
-                .speeds_kmh
+        let speeds = if self.speeds_kmh.is_empty() {
+            vec![base.default_speed]
+        } else {
+            self.speeds_kmh
                 .iter()
-                .map(|v| v * KMH_TO_M_PER_S)
-                .collect::<Vec<_>>(),
-            base.default_speed,
-        );
+                .map(|&v| ForwardSpeed::from_km_h(source, "speeds_kmh", v))
+                .collect::<Result<Vec<_>, _>>()?
+        };
         let lengths = or(&self.lengths_m, base.boom.length);
         let masses = or(&self.fixed_end_mass_kg, base.suspension.fixed_end_mass);
         let stiffs = or(
@@ -302,8 +302,9 @@ impl SweepFile {
                         InputError::invalid(
                             source,
                             "speeds_kmh",
-                            speed / KMH_TO_M_PER_S,
-                            "outside the model's pulse table: give pulse_force_n (--pulse-force)",
+                            speed.km_h(),
+                            "outside the model's pulse table: give pulse_force_n (parameter \
+                             `pulse_force`)",
                         )
                     })?,
                 };

@@ -259,7 +259,7 @@ fn closed_form_source_at_the_tip_is_runs_tip() {
     let model = load_model(None).unwrap();
     let motion = closed_form(6.0, 0.25);
     let mut request = boomdyn::run::RunRequest::defaults(&model).unwrap();
-    request.speed = 6.0 * KMH_TO_M_PER_S;
+    request.speed = crate::support::mps(6.0 * KMH_TO_M_PER_S);
     let run = boomdyn::run::run(&model, &request).unwrap();
     let n = motion.lateral_positions_m.len();
     assert_eq!(motion.lateral_positions_m[n - 1], 6.25);

@@ -8,7 +8,7 @@ use boomdyn::{Error, InputError};
 
 fn options() -> WorldOptions {
     WorldOptions {
-        speed: 1.0,
+        speed: crate::support::mps(1.0),
         dt: 1e-3,
         with_obstacle: true,
     }
@@ -31,15 +31,13 @@ fn obstacle_taller_than_the_wheel_radius() {
 #[test]
 fn speed_and_step_must_be_positive() {
     let model = load_model(None).unwrap();
-    for (speed, dt, option) in [
-        (0.0, 1e-3, "speed"),
-        (-1.0, 1e-3, "speed"),
-        (1.0, 0.0, "dt"),
-        (1.0, -1e-3, "dt"),
-        (1.0, f64::NAN, "dt"),
-    ] {
-        let mut config = CrossingConfig::defaults(&model, 1.0);
-        config.speed = speed;
+    // a speed that is not finite and > 0 cannot be built (the type holds only valid speeds)
+    for speed in [0.0, -1.0, f64::NAN] {
+        let e = boomdyn::model::ForwardSpeed::from_m_per_s("request", "speed", speed).unwrap_err();
+        assert!(e.to_string().contains("field `speed`"), "{e}");
+    }
+    for (dt, option) in [(0.0, "dt"), (-1e-3, "dt"), (f64::NAN, "dt")] {
+        let mut config = CrossingConfig::defaults(&model, crate::support::mps(1.0));
         config.dt = dt;
         let e = run_crossing(&model, &config).unwrap_err();
         let msg = e.to_string();

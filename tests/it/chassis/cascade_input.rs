@@ -25,7 +25,7 @@ fn max_diff_over_peak(a: &[f64], b: &[f64]) -> f64 {
 fn road_equivalent_force_reproduces_the_rapier_axle() {
     let model = load_model(None).unwrap();
     for kmh in [4.0, 8.0] {
-        let config = CrossingConfig::defaults(&model, kmh * KMH_TO_M_PER_S);
+        let config = CrossingConfig::defaults(&model, crate::support::mps(kmh * KMH_TO_M_PER_S));
         let crossing = run_crossing(&model, &config).unwrap();
         let cascade = Cascade::new(CascadeParameters::from_model(&model, 1).unwrap());
         let steps = crossing.time.len() - 1;

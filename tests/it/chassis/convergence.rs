@@ -15,7 +15,7 @@ const IMPULSE_CHANGE_TOL: f64 = 0.01;
 fn halving_dt_moves_peak_and_impulse_little() {
     let model = load_model(None).unwrap();
     for kmh in [4.0, 6.0, 8.0] {
-        let coarse_config = CrossingConfig::defaults(&model, kmh / 3.6);
+        let coarse_config = CrossingConfig::defaults(&model, crate::support::mps(kmh / 3.6));
         let mut fine_config = coarse_config;
         fine_config.dt = 0.5 * DEFAULT_DT;
         let coarse = run_crossing(&model, &coarse_config).unwrap().summary;

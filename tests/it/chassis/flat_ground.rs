@@ -11,7 +11,7 @@ const FLAT_FORCE_FRACTION: f64 = 0.01;
 fn no_obstacle_no_dynamic_force() {
     let model = load_model(None).unwrap();
     for kmh in [4.0, 8.0] {
-        let mut config = CrossingConfig::defaults(&model, kmh / 3.6);
+        let mut config = CrossingConfig::defaults(&model, crate::support::mps(kmh / 3.6));
         config.with_obstacle = false;
         let c = run_crossing(&model, &config).unwrap();
         for (name, axle) in [("front", &c.front), ("rear", &c.rear)] {

@@ -13,7 +13,7 @@ fn centre_of_mass_advances_at_the_set_speed() {
     let model = load_model(None).unwrap();
     let speed = 8.0 / 3.6;
     let options = WorldOptions {
-        speed,
+        speed: crate::support::mps(speed),
         dt: 1e-3,
         with_obstacle: true,
     };

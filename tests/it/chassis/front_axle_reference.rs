@@ -21,7 +21,7 @@ const TOL_FRACTION: f64 = 0.01;
 fn front_axle_is_the_papers_sdof() {
     let mut model = load_model(None).unwrap();
     model.obstacle.height = 0.01;
-    let speed = 4.0 / 3.6;
+    let speed = crate::support::mps(4.0 / 3.6);
     let dt = 2.5e-4;
     let mut config = CrossingConfig::defaults(&model, speed);
     config.dt = dt;
@@ -42,11 +42,11 @@ fn front_axle_is_the_papers_sdof() {
     let m1 = model.sprayer.front_axle_mass;
     let y0 = radius - law.static_deflection(0.5 * m1 * GRAVITY);
     let tyre_force = |t: f64, y: f64, vy: f64| -> f64 {
-        let (contacts, _) = terrain.contacts([speed * t, y], radius).unwrap();
+        let (contacts, _) = terrain.contacts([speed.m_per_s() * t, y], radius).unwrap();
         2.0 * contacts
             .iter()
             .flatten()
-            .map(|c| law.force(c, [speed, vy])[1])
+            .map(|c| law.force(c, [speed.m_per_s(), vy])[1])
             .sum::<f64>()
     };
     let h = 5e-5;

@@ -14,7 +14,7 @@ const MASS_SUM_TOL: f64 = 1e-12;
 fn tyres_carry_m1_g_at_the_front_and_m1_total_g_overall() {
     let model = load_model(None).unwrap();
     let options = WorldOptions {
-        speed: 4.0 / 3.6,
+        speed: crate::support::mps(4.0 / 3.6),
         dt: DEFAULT_DT,
         with_obstacle: false,
     };

@@ -16,7 +16,7 @@ const SCALE: f64 = 0.9;
 fn measured_csv(dir: &std::path::Path) -> std::path::PathBuf {
     let m = model::load_model(None).unwrap();
     let mut request = run::RunRequest::defaults(&m).unwrap();
-    request.speed = 6.0 * model::KMH_TO_M_PER_S;
+    request.speed = crate::support::mps(6.0 * model::KMH_TO_M_PER_S);
     let r = run::run(&m, &request).unwrap().closed_form;
     let path = dir.join("measured.csv");
     let mut f = std::fs::File::create(&path).unwrap();

@@ -29,7 +29,7 @@ fn base_step(t: f64, h: f64, m: f64, c: f64, k: f64) -> f64 {
 fn check(speed_kmh: f64) {
     let model = load_model(None).unwrap();
     let mut request = RunRequest::defaults(&model).unwrap();
-    request.speed = speed_kmh * KMH_TO_M_PER_S;
+    request.speed = crate::support::mps(speed_kmh * KMH_TO_M_PER_S);
     request.modes = 3;
     let pulse = run(&model, &request).unwrap().closed_form;
     request.excitation = ExcitationRequest::PaperY0;

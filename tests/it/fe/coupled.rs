@@ -57,8 +57,8 @@ fn two_dof(p: &CascadeParameters, axle_mass: f64, root_mass: f64) -> LinearSyste
 fn pulse(model: &Model) -> (Excitation, RectangularPulse) {
     let speed = 4.0 * KMH_TO_M_PER_S;
     let p = RectangularPulse {
-        amplitude: model.pulse_force_at(speed).unwrap(),
-        duration: model.pulse_duration_at(speed),
+        amplitude: model.pulse_force_at(crate::support::mps(speed)).unwrap(),
+        duration: model.pulse_duration_at(crate::support::mps(speed)),
     };
     (Excitation::Pulse(p), p)
 }

@@ -22,8 +22,8 @@ fn newmark_matches_diffsol() {
     let steps = (DURATION / dt).round() as usize;
     let speed = 4.0 * KMH_TO_M_PER_S;
     let excitation = Excitation::Pulse(RectangularPulse {
-        amplitude: model.pulse_force_at(speed).unwrap(),
-        duration: model.pulse_duration_at(speed),
+        amplitude: model.pulse_force_at(crate::support::mps(speed)).unwrap(),
+        duration: model.pulse_duration_at(crate::support::mps(speed)),
     });
     let cf = Cascade::new(CascadeParameters::from_model(&model, 1).unwrap())
         .respond(&excitation, dt, steps, PulseEvaluation::Recursion)

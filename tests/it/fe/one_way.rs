@@ -28,8 +28,8 @@ fn one_way_fe_matches_the_closed_form_series() {
     for speed_kmh in [4.0, 6.0, 8.0] {
         let speed = speed_kmh * KMH_TO_M_PER_S;
         let pulse = RectangularPulse {
-            amplitude: model.pulse_force_at(speed).unwrap(),
-            duration: model.pulse_duration_at(speed),
+            amplitude: model.pulse_force_at(crate::support::mps(speed)).unwrap(),
+            duration: model.pulse_duration_at(crate::support::mps(speed)),
         };
         let excitation = Excitation::Pulse(pulse);
         // first the FE run (it reports its Rayleigh fit), with the closed form as its driver

@@ -58,9 +58,15 @@ fn static_sag_of_both_sections() {
 fn pulse_table_interpolates_between_speeds() {
     let m = load_model(None).unwrap();
     let kmh = boomdyn::model::KMH_TO_M_PER_S;
-    assert_eq!(m.pulse_force_at(4.0 * kmh).unwrap(), 4800.0);
-    assert_eq!(m.pulse_force_at(8.0 * kmh).unwrap(), 6320.0);
-    assert!((m.pulse_force_at(5.0 * kmh).unwrap() - 5000.0).abs() < 1e-9);
-    assert!(m.pulse_force_at(9.0 * kmh).is_err());
-    assert!((m.pulse_duration_at(6.0 * kmh) - 0.06).abs() < 1e-12);
+    assert_eq!(
+        m.pulse_force_at(crate::support::mps(4.0 * kmh)).unwrap(),
+        4800.0
+    );
+    assert_eq!(
+        m.pulse_force_at(crate::support::mps(8.0 * kmh)).unwrap(),
+        6320.0
+    );
+    assert!((m.pulse_force_at(crate::support::mps(5.0 * kmh)).unwrap() - 5000.0).abs() < 1e-9);
+    assert!(m.pulse_force_at(crate::support::mps(9.0 * kmh)).is_err());
+    assert!((m.pulse_duration_at(crate::support::mps(6.0 * kmh)) - 0.06).abs() < 1e-12);
 }

@@ -332,7 +332,7 @@ fn linear_symmetric_limit_is_the_coupled_run() {
         .collect();
     let record = PiecewiseLinear::new(times, force).unwrap();
     let mut request = RunRequest::defaults(&model).unwrap();
-    request.speed = SPEED_6_KMH;
+    request.speed = crate::support::mps(SPEED_6_KMH);
     request.dt = dt;
     request.duration = duration;
     request.method = Method::Fe;

@@ -35,8 +35,8 @@ fn exact_ratio(root_mass: f64) -> f64 {
     let model = load_model(None).unwrap();
     let speed = 4.0 * KMH_TO_M_PER_S;
     let pulse = RectangularPulse {
-        amplitude: model.pulse_force_at(speed).unwrap(),
-        duration: model.pulse_duration_at(speed),
+        amplitude: model.pulse_force_at(crate::support::mps(speed)).unwrap(),
+        duration: model.pulse_duration_at(crate::support::mps(speed)),
     };
     let rho_a = model.boom.section.mass_per_length();
     let mb = 2.0 * rho_a * model.boom.length;

@@ -17,7 +17,7 @@ use crate::fe::{FeRequest, FeResponse};
 use crate::grid::{TimeGrid, MEMORY_BUDGET_BYTES};
 use crate::model::{self, ForwardSpeed, Model};
 use crate::output::{
-    ExcitationSummary, MethodSummary, Methods, ModeSummary, Summary, Table, TableView,
+    ExcitationSummary, MethodSummary, Methods, ModeSummary, RunColumns, Summary, Table, TableView,
 };
 
 /// The excitation a run asks for.
@@ -565,35 +565,13 @@ pub fn timeseries_table(result: &RunResult) -> Table {
     timeseries_view(result).to_table()
 }
 
-/// [`timeseries_table`] borrowed from the result, to write without copying.
+/// [`timeseries_table`] borrowed from the result, to write without copying (the columns
+/// are laid out by [`crate::output::run_timeseries_view`]).
 pub fn timeseries_view(result: &RunResult) -> TableView<'_> {
     let r = &result.closed_form;
-    let mut t = TableView::new();
-    t.push("t", &r.time);
-    let input_name = if r.y1.is_some() { "force" } else { "accel" };
-    t.push(input_name, &r.input);
-    fn push_method<'a>(
-        t: &mut TableView<'a>,
-        suffix: &str,
-        y1: &'a Option<Vec<f64>>,
-        y2: &'a [f64],
-        rel: &'a [f64],
-        abs: &'a [f64],
-    ) {
-        if let Some(y1) = y1 {
-            t.push(format!("y1{suffix}"), y1);
-        }
-        t.push(format!("y2{suffix}"), y2);
-        t.push(format!("tip_rel{suffix}"), rel);
-        t.push(format!("tip_abs{suffix}"), abs);
-    }
-    match (result.method, &result.fe) {
-        (Method::Fe, Some(f)) => push_method(&mut t, "", &f.y1, &f.y2, &f.tip_rel, &f.tip_abs),
-        (Method::Both, Some(f)) => {
-            push_method(&mut t, "_closed_form", &r.y1, &r.y2, &r.tip_rel, &r.tip_abs);
-            push_method(&mut t, "_fe", &f.y1, &f.y2, &f.tip_rel, &f.tip_abs);
-        }
-        _ => push_method(&mut t, "", &r.y1, &r.y2, &r.tip_rel, &r.tip_abs),
-    }
-    t
+    crate::output::run_timeseries_view(match (result.method, &result.fe) {
+        (Method::Fe, Some(f)) => RunColumns::Fe(r, f),
+        (Method::Both, Some(f)) => RunColumns::Both(r, f),
+        _ => RunColumns::ClosedForm(r),
+    })
 }

@@ -7,6 +7,7 @@ pub mod deposit;
 mod folder;
 mod metrics_report;
 mod modes;
+mod run_table;
 mod summary;
 mod text;
 mod timeseries;
@@ -15,6 +16,7 @@ pub use crossing::{crossing_table, format_crossing_text};
 pub use folder::{check_folder, write_folder, write_folder_with, write_outputs, FileContents};
 pub use metrics_report::{format_compare_text, format_damping_text, CompareReport, DampingReport};
 pub use modes::format_modes_text;
+pub use run_table::{run_timeseries_view, RunColumns};
 pub use summary::*;
 pub use text::format_text;
 pub use timeseries::{

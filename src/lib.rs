@@ -39,7 +39,8 @@
 //! let closed_form = &result.closed_form.tip_abs; // m, from static equilibrium
 //! let fe_tip = &result.fe.as_ref().unwrap().tip_abs;
 //! let gap = metrics::max_abs_diff_over_peak(fe_tip, closed_form).unwrap();
-//! assert!(gap < 1e-2, "FE vs closed form: {gap}"); // mesh and Newmark errors, 1 ms step
+//! // measured 5.9e-4: the 20-element mesh and Newmark at 1 ms; 2e-3 leaves a factor 3
+//! assert!(gap < 2e-3, "FE vs closed form: {gap}");
 //! ```
 //!
 //! The physics, sign conventions and the seed paper's slips are fixed in `PHYSICS.md` (shared

@@ -630,12 +630,31 @@ pub struct ObstacleArgs {
     /// Simulated duration, s; default: until the rear wheels are past the block, plus 1.5 s.
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub duration: Option<f64>,
+    /// Tyre contact over the block.
+    #[arg(long, value_enum, default_value_t = ContactArg::Envelope)]
+    pub contact: ContactArg,
+    /// Number of springs of `--contact radial-springs` over the lower half circle.
+    #[arg(long, value_name = "N", default_value_t = boomdyn::chassis::DEFAULT_RADIAL_SPRINGS)]
+    pub radial_springs: usize,
+    /// How the tyre's damper comes in: in full from first contact, or ramped from zero over
+    /// the static deflection.
+    #[arg(long, value_enum, default_value_t = DamperOnsetArg::Immediate)]
+    pub damper_onset: DamperOnsetArg,
     /// Folder for obstacle.csv and summary.json (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Summary format on stdout.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
+}
+
+/// `boomdyn obstacle --damper-onset`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DamperOnsetArg {
+    /// The damper acts in full from the first contact.
+    Immediate,
+    /// The damper grows from zero with penetration up to the static deflection.
+    Ramped,
 }
 
 impl ObstacleArgs {
@@ -660,6 +679,29 @@ impl ObstacleArgs {
         if let Some(d) = self.duration {
             c.duration = d;
         }
+        use boomdyn::chassis::{DamperOnset, RadialSprings, TyreContact};
+        c.tyre.contact = match self.contact {
+            ContactArg::Point => TyreContact::Point,
+            ContactArg::Envelope => TyreContact::Envelope,
+            ContactArg::RadialSprings => {
+                let min = boomdyn::chassis::radial::MIN_RADIAL_SPRINGS;
+                if self.radial_springs < min {
+                    return Err(InputError::invalid(
+                        "command line",
+                        "--radial-springs",
+                        self.radial_springs as f64,
+                        format!("at least {min} springs over the lower half circle"),
+                    ));
+                }
+                TyreContact::RadialSprings(RadialSprings {
+                    count: self.radial_springs,
+                })
+            }
+        };
+        c.tyre.damper_onset = match self.damper_onset {
+            DamperOnsetArg::Immediate => DamperOnset::Immediate,
+            DamperOnsetArg::Ramped => DamperOnset::Ramped,
+        };
         c.validate()?;
         Ok(c)
     }
@@ -855,6 +897,10 @@ pub enum ContactArg {
     Point,
     /// Rigid tyre circle on the terrain.
     Envelope,
+    /// Distributed radial-spring tyre (for `drive`: the smoothed effective road profile it
+    /// gives on the terrain).
+    #[value(name = "radial-springs")]
+    RadialSprings,
 }
 
 /// `boomdyn drive --roll-suspension`.
@@ -986,6 +1032,14 @@ impl DriveArgs {
         o.world.contact = match self.contact {
             ContactArg::Point => ContactModel::Point,
             ContactArg::Envelope => ContactModel::Envelope,
+            ContactArg::RadialSprings => {
+                return Err(InputError::invalid(
+                    "command line",
+                    "--contact",
+                    "radial-springs",
+                    "radial-springs is not available for drive yet (point or envelope)",
+                ))
+            }
         };
         o.world.coupling = match self.coupling {
             DriveCouplingArg::TwoWay => BoomCoupling::TwoWay,

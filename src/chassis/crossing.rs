@@ -7,6 +7,7 @@
 //! height above its static height. Sample `k` is the state at `t = k dt` and the tyre force
 //! acting from it over the next step.
 
+use super::contact::TyreModel;
 use super::history::AxleHistory;
 use super::summary::{AxleSummary, CrossingSummary};
 use super::world::{ChassisWorld, WorldOptions};
@@ -44,6 +45,8 @@ pub struct CrossingConfig {
     pub duration: f64,
     /// `false` runs on flat ground (no block).
     pub with_obstacle: bool,
+    /// The tyre model (default: envelope contact, immediate damper).
+    pub tyre: TyreModel,
 }
 
 impl CrossingConfig {
@@ -54,6 +57,7 @@ impl CrossingConfig {
             dt: DEFAULT_DT,
             duration: default_duration(model, speed),
             with_obstacle: true,
+            tyre: TyreModel::default(),
         }
     }
 
@@ -226,7 +230,7 @@ impl Crossing {
 /// Runs the crossing.
 pub fn run_crossing(model: &Model, config: &CrossingConfig) -> Result<Crossing, Error> {
     config.validate()?;
-    let mut world = ChassisWorld::new(model, &config.world_options())?;
+    let mut world = ChassisWorld::with_tyre(model, &config.world_options(), config.tyre)?;
     let steps = config.steps();
     let layout = *world.layout();
     let mut time = Vec::with_capacity(steps + 1);
@@ -253,6 +257,12 @@ pub fn run_crossing(model: &Model, config: &CrossingConfig) -> Result<Crossing, 
         dt_s: config.dt,
         duration_s: steps as f64 * config.dt,
         with_obstacle: config.with_obstacle,
+        contact: config.tyre.contact.name().to_string(),
+        radial_springs: match config.tyre.contact {
+            super::TyreContact::RadialSprings(s) => Some(s.count),
+            _ => None,
+        },
+        damper_onset: config.tyre.damper_onset.name().to_string(),
         wheel_radius_m: model.chassis.wheel_radius,
         obstacle_height_m: model.obstacle.height,
         obstacle_length_m: model.obstacle.length,

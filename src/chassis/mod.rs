@@ -4,25 +4,31 @@
 //! - [`layout`]: mass distribution (front load `m1 g`, pitch inertia `M1 a b`).
 //! - [`terrain`]: ground and step block, contacts of the undeformed tyre circle.
 //! - [`tyre`]: the radial spring-damper tyre law (paper's k1, c1 per wheel).
+//! - [`radial`]: the distributed radial-spring tyre's geometry (equivalent deflection).
+//! - [`contact`]: the tyre model (point, envelope, radial springs; damper onset) -> hub force.
 //! - [`world`]: the rapier world and one step.
 //! - [`history`]: one axle's sampled force and displacement histories.
 //! - [`crossing`]: the driven crossing sampled into those histories (a [`Crossing`]; the run
 //!   layer turns it into an excitation).
 //! - [`summary`]: peak, impulse and duration per axle.
 
+pub mod contact;
 pub mod crossing;
 pub mod history;
 pub mod layout;
+pub mod radial;
 pub mod summary;
 pub mod terrain;
 pub mod tyre;
 pub mod world;
 
+pub use contact::{DamperOnset, TyreContact, TyreModel, WheelTyre};
 pub use crossing::{
     run_crossing, step_warnings, Crossing, CrossingConfig, CROSSING_BYTES_PER_SAMPLE, DEFAULT_DT,
 };
 pub use history::AxleHistory;
 pub use layout::MassLayout;
+pub use radial::{RadialContact, RadialSprings, DEFAULT_RADIAL_SPRINGS};
 pub use summary::{AxleSummary, CrossingSummary};
 pub use terrain::{StepBlock, Terrain, TerrainContact};
 pub use tyre::{check_static_deflections, TyreLaw};

@@ -126,6 +126,12 @@ pub struct CrossingSummary {
     pub duration_s: f64,
     /// Whether the block was there.
     pub with_obstacle: bool,
+    /// Tyre contact: `point`, `envelope` or `radial-springs`.
+    pub contact: String,
+    /// Number of radial springs (`null` for the other contacts).
+    pub radial_springs: Option<usize>,
+    /// Damper onset: `immediate` or `ramped`.
+    pub damper_onset: String,
     /// Wheel radius, m.
     pub wheel_radius_m: f64,
     /// Block height, m.

@@ -85,6 +85,15 @@ impl Terrain {
         Some((out, n))
     }
 
+    /// Height of the terrain under `x`, m: the block's height over its length, else 0 (the
+    /// point follower's road).
+    pub fn height_under(&self, x: f64) -> f64 {
+        match &self.block {
+            Some(b) if x >= b.leading_edge && x <= b.leading_edge + b.length => b.height,
+            _ => 0.0,
+        }
+    }
+
     /// Height of the hub of a rigid circle of `radius` resting on the terrain at `x` (the
     /// enveloping profile), m: the highest hub position that does not penetrate any feature.
     pub fn enveloping_hub_height(&self, x: f64, radius: f64) -> f64 {

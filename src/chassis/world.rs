@@ -27,6 +27,7 @@
 
 use rapier3d_f64::prelude::*;
 
+use super::contact::{TyreModel, WheelTyre};
 use super::layout::MassLayout;
 use super::terrain::{StepBlock, Terrain};
 use super::tyre::TyreLaw;
@@ -61,7 +62,7 @@ pub struct AxleForces {
 struct Wheel {
     /// Hub position in the body frame (origin at the sprayer's centre of mass).
     local_hub: Vector,
-    law: TyreLaw,
+    tyre: WheelTyre,
     front: bool,
 }
 
@@ -76,6 +77,7 @@ pub struct ChassisWorld {
     initial_front_height: f64,
     initial_rear_height: f64,
     steps_taken: usize,
+    tyre_model: TyreModel,
 }
 
 impl std::fmt::Debug for ChassisWorld {
@@ -104,9 +106,34 @@ pub fn validate_options(options: &WorldOptions) -> Result<(), InputError> {
 }
 
 impl ChassisWorld {
-    /// Builds the world for the model at static equilibrium.
+    /// Builds the world for the model at static equilibrium, with the reference tyre
+    /// ([`TyreModel::default`]: envelope contact, immediate damper).
     pub fn new(model: &Model, options: &WorldOptions) -> Result<Self, InputError> {
+        Self::with_tyre(model, options, TyreModel::default())
+    }
+
+    /// Builds the world with the tyre model `tyre`, at its static equilibrium (the point
+    /// tyre's deflection `load / k`; the radial springs' own, which differs from it by their
+    /// discretisation error, see [`super::radial`]).
+    pub fn with_tyre(
+        model: &Model,
+        options: &WorldOptions,
+        tyre: TyreModel,
+    ) -> Result<Self, InputError> {
         validate_options(options)?;
+        if let super::TyreContact::RadialSprings(s) = tyre.contact {
+            if s.count < super::radial::MIN_RADIAL_SPRINGS {
+                return Err(InputError::invalid(
+                    crate::error::REQUEST,
+                    "radial_springs",
+                    s.count as f64,
+                    format!(
+                        "the radial-spring tyre needs at least {} springs over its lower half",
+                        super::radial::MIN_RADIAL_SPRINGS
+                    ),
+                ));
+            }
+        }
         let layout = MassLayout::from_model(model)?;
         let c = &model.chassis;
         let radius = c.wheel_radius;
@@ -116,6 +143,18 @@ impl ChassisWorld {
         let front_deflection = front_law.static_deflection(0.5 * layout.front_static_load());
         let rear_deflection = rear_law.static_deflection(0.5 * layout.rear_static_load());
         super::tyre::check_static_deflections(model, [front_deflection, rear_deflection])?;
+        // the radial springs carry the load at their own (discretised) static deflection
+        let (front_deflection, rear_deflection) = match tyre.contact {
+            super::TyreContact::RadialSprings(s) => (
+                s.static_deflection(
+                    0.5 * layout.front_static_load(),
+                    front_law.stiffness,
+                    radius,
+                ),
+                s.static_deflection(0.5 * layout.rear_static_load(), rear_law.stiffness, radius),
+            ),
+            _ => (front_deflection, rear_deflection),
+        };
         let front_height = radius - front_deflection;
         let rear_height = radius - rear_deflection;
         let h = model.obstacle.height;
@@ -205,6 +244,11 @@ impl ChassisWorld {
             (-b, -half_track, rear_law, false, layout.rear_wheel_mass),
         ]
         .map(|(x, z, law, front, mass)| {
+            let static_deflection = if front {
+                front_deflection
+            } else {
+                rear_deflection
+            };
             let local_hub = Vector::new(x, 0.0, z);
             world.insert_collider(
                 ColliderBuilder::cylinder(0.5 * WHEEL_COLLIDER_WIDTH, radius)
@@ -216,7 +260,11 @@ impl ChassisWorld {
             );
             Wheel {
                 local_hub,
-                law,
+                tyre: WheelTyre {
+                    law,
+                    static_deflection,
+                    model: tyre,
+                },
                 front,
             }
         });
@@ -236,7 +284,13 @@ impl ChassisWorld {
             initial_front_height: front_height,
             initial_rear_height: rear_height,
             steps_taken: 0,
+            tyre_model: tyre,
         })
+    }
+
+    /// The tyre model the world runs.
+    pub fn tyre_model(&self) -> &TyreModel {
+        &self.tyre_model
     }
 
     /// The mass layout the body was built from.
@@ -304,10 +358,10 @@ impl ChassisWorld {
         for (w, f) in self.wheels.iter().zip(&mut out) {
             let hub = self.hub(w);
             let v = body.velocity_at_point(hub);
-            let (contacts, _) = self
-                .terrain
-                .contacts([hub.x, hub.y], self.wheel_radius)
-                .ok_or_else(|| NumericalError::Diverged {
+            *f = w
+                .tyre
+                .force(&self.terrain, [hub.x, hub.y], [v.x, v.y], self.wheel_radius)
+                .map_err(|_| NumericalError::Diverged {
                     time: self.time(),
                     step: self.steps_taken,
                     detail: format!(
@@ -315,11 +369,6 @@ impl ChassisWorld {
                         hub.x, hub.y
                     ),
                 })?;
-            for c in contacts.iter().flatten() {
-                let g = w.law.force(c, [v.x, v.y]);
-                f[0] += g[0];
-                f[1] += g[1];
-            }
         }
         Ok(out)
     }

@@ -9,6 +9,7 @@ pub mod claims;
 pub mod markdown;
 pub mod plot;
 pub mod studies;
+pub mod tyre;
 pub mod verification;
 
 use crate::error::Error;
@@ -35,6 +36,7 @@ pub fn generate(model: &Model) -> Result<Vec<(String, Vec<u8>)>, Error> {
         studies::section(model, &mut findings)?,
         studies::root_mass(model, &mut findings)?,
         studies::wheel_radius(model, &mut findings)?,
+        tyre::tyre_uncertainty(model)?,
         verification::modes(model)?,
         verification::transients(model)?,
         verification::solvers_and_coupling(model)?,

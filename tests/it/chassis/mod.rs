@@ -6,4 +6,5 @@ mod convergence;
 mod flat_ground;
 mod forward_speed;
 mod front_axle_reference;
+mod radial_springs;
 mod static_load;

@@ -31,7 +31,7 @@ fn figures(crossing: &Crossing) -> Figures {
     }
     Figures {
         front: crossing.summary.front,
-        rearward_impulse: -rearward,
+        rearward_impulse: 0.0 - rearward,
     }
 }
 
@@ -61,6 +61,18 @@ fn range(values: &[f64]) -> String {
     format!("{lo:+.1} to {hi:+.1} %")
 }
 
+/// `"x to y %"` of the smallest and largest of `values`, unsigned.
+fn unsigned_range(values: &[f64]) -> String {
+    let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    format!("{lo:.1} to {hi:.1} %")
+}
+
+/// Largest magnitude of `values`.
+fn largest(values: &[f64]) -> f64 {
+    values.iter().fold(0.0, |m: f64, v| m.max(v.abs()))
+}
+
 /// The section.
 pub fn tyre_uncertainty(model: &Model) -> Result<Section, Error> {
     let contacts = [
@@ -84,6 +96,7 @@ pub fn tyre_uncertainty(model: &Model) -> Result<Section, Error> {
     let (mut point_peak, mut point_impulse) = (Vec::new(), Vec::new());
     let (mut landing_env, mut landing_radial) = (Vec::new(), Vec::new());
     let (mut onset_lobe, mut onset_impulse) = (Vec::new(), Vec::new());
+    let (mut onset_lobe_radial, mut onset_impulse_radial) = (Vec::new(), Vec::new());
     let mut speed_change = Vec::new();
     let mass = model.sprayer.total_mass;
     for kmh in SPEEDS_KMH {
@@ -122,6 +135,12 @@ pub fn tyre_uncertainty(model: &Model) -> Result<Section, Error> {
                     }
                     (TyreContact::RadialSprings(_), DamperOnset::Ramped) => {
                         landing_radial.push(dl);
+                        onset_lobe_radial.push(percent(
+                            a.first_lobe_peak_n,
+                            immediate.front.first_lobe_peak_n,
+                        ));
+                        onset_impulse_radial
+                            .push(percent(a.impulse_n_s, immediate.front.impulse_n_s));
                     }
                     (TyreContact::Envelope, DamperOnset::Immediate) => {
                         speed_change
@@ -172,16 +191,18 @@ pub fn tyre_uncertainty(model: &Model) -> Result<Section, Error> {
          same about equilibrium). Front axle, dynamic force; the landing peak is the largest \
          dynamic force of the run (`peak_force_n`).\n\n\
          Measured (the table): against the envelope, the radial-spring tyre changes the first \
-         lobe's peak by {} and its impulse by {} at 4-8 km/h; the point follower by {} and \
-         {}. Ramping the damper's onset (envelope) moves the landing peak by {} (radial \
-         springs: {}) while the first lobe's peak moves by {} and its impulse by {}: the \
-         landing spike is set by the damper's onset, the first lobe is not. The spread \
-         between the contact models is the tyre model's uncertainty in the headline \
-         figures.\n\n\
+         lobe's peak by {} and its impulse by {} at 4-8 km/h; the point follower, whose \
+         first lobe is the step's jump k1 h, by {} and {}. The spread between the envelope \
+         and the radial springs is the tyre model's uncertainty in the headline figures (the \
+         point follower is no model of a tyre on a 0.1 m step: its row shows what reading \
+         the road under the hub does). Ramping the damper's onset moves the landing peak by \
+         {} (envelope) and {} (radial springs), so in boomdyn the landing peak moves by up \
+         to {:.1} % with the damper's onset, while the first lobe's peak moves by at most \
+         {:.1} % and its impulse by at most {:.1} %.\n\n\
          Modelling choices these figures rest on (not measured against anything): the \
          forward-speed lock absorbs the rearward impulse of the edge force (last column; \
-         unlocked, the envelope's would slow the {mass} kg sprayer by {} of its speed, \
-         front axle alone), and the centre of mass sits at axle height (not reported), which \
+         unlocked, the envelope's would slow the {mass} kg sprayer by {} of its speed at \
+         4-8 km/h, front axle alone), and the centre of mass sits at axle height (not reported), which \
          keeps that force from pitching the body.\n\n{}\n",
         range(&radial_peak),
         range(&radial_impulse),
@@ -189,9 +210,10 @@ pub fn tyre_uncertainty(model: &Model) -> Result<Section, Error> {
         range(&point_impulse),
         range(&landing_env),
         range(&landing_radial),
-        range(&onset_lobe),
-        range(&onset_impulse),
-        range(&speed_change),
+        largest(&landing_env).max(largest(&landing_radial)),
+        largest(&onset_lobe).max(largest(&onset_lobe_radial)),
+        largest(&onset_impulse).max(largest(&onset_impulse_radial)),
+        unsigned_range(&speed_change),
         table.render()
     );
     Ok(Section {

@@ -631,8 +631,8 @@ pub struct ObstacleArgs {
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub duration: Option<f64>,
     /// Tyre contact over the block.
-    #[arg(long, value_enum, default_value_t = ContactArg::Envelope)]
-    pub contact: ContactArg,
+    #[arg(long, value_enum, default_value_t = TyreContactArg::Envelope)]
+    pub contact: TyreContactArg,
     /// Number of springs of `--contact radial-springs` over the lower half circle.
     #[arg(long, value_name = "N", default_value_t = boomdyn::chassis::DEFAULT_RADIAL_SPRINGS)]
     pub radial_springs: usize,
@@ -681,9 +681,9 @@ impl ObstacleArgs {
         }
         use boomdyn::chassis::{DamperOnset, RadialSprings, TyreContact};
         c.tyre.contact = match self.contact {
-            ContactArg::Point => TyreContact::Point,
-            ContactArg::Envelope => TyreContact::Envelope,
-            ContactArg::RadialSprings => {
+            TyreContactArg::Point => TyreContact::Point,
+            TyreContactArg::Envelope => TyreContact::Envelope,
+            TyreContactArg::RadialSprings => {
                 let min = boomdyn::chassis::radial::MIN_RADIAL_SPRINGS;
                 if self.radial_springs < min {
                     return Err(InputError::invalid(
@@ -897,8 +897,16 @@ pub enum ContactArg {
     Point,
     /// Rigid tyre circle on the terrain.
     Envelope,
-    /// Distributed radial-spring tyre (for `drive`: the smoothed effective road profile it
-    /// gives on the terrain).
+}
+
+/// `boomdyn obstacle --contact`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TyreContactArg {
+    /// Road height under the hub.
+    Point,
+    /// Rigid tyre circle on the terrain.
+    Envelope,
+    /// Distributed radial springs over the lower half circle.
     #[value(name = "radial-springs")]
     RadialSprings,
 }
@@ -1032,14 +1040,6 @@ impl DriveArgs {
         o.world.contact = match self.contact {
             ContactArg::Point => ContactModel::Point,
             ContactArg::Envelope => ContactModel::Envelope,
-            ContactArg::RadialSprings => {
-                return Err(InputError::invalid(
-                    "command line",
-                    "--contact",
-                    "radial-springs",
-                    "radial-springs is not available for drive yet (point or envelope)",
-                ))
-            }
         };
         o.world.coupling = match self.coupling {
             DriveCouplingArg::TwoWay => BoomCoupling::TwoWay,

@@ -108,9 +108,7 @@ impl WheelTyre {
             DamperOnset::Immediate => 1.0,
             DamperOnset::Ramped => (deflection / self.static_deflection).min(1.0),
         };
-        let magnitude =
-            (self.law.stiffness * deflection + scale * self.law.damping * rate).max(0.0);
-        [magnitude * n[0], magnitude * n[1]]
+        self.law.force_along(deflection, rate, scale, n)
     }
 
     /// Force on the hub, N, `[x, y]`, for a tyre of `radius` at `hub` moving at `v`.

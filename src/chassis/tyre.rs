@@ -49,7 +49,23 @@ impl TyreLaw {
         }
         let n = contact.normal;
         let rate = -(n[0] * hub_velocity[0] + n[1] * hub_velocity[1]);
-        let magnitude = (self.stiffness * contact.penetration + self.damping * rate).max(0.0);
+        self.force_along(contact.penetration, rate, 1.0, n)
+    }
+
+    /// Force on the hub, N, `[x, y]`, for a deflection `deflection` (m, > 0 in contact)
+    /// changing at `rate` (m/s) along the unit normal `n`, the damper scaled by
+    /// `damper_scale` (1 in full; see [`super::contact::DamperOnset`]).
+    pub fn force_along(
+        &self,
+        deflection: f64,
+        rate: f64,
+        damper_scale: f64,
+        n: [f64; 2],
+    ) -> [f64; 2] {
+        if deflection <= 0.0 {
+            return [0.0, 0.0];
+        }
+        let magnitude = (self.stiffness * deflection + damper_scale * self.damping * rate).max(0.0);
         [magnitude * n[0], magnitude * n[1]]
     }
 

@@ -1,6 +1,6 @@
 //! Bad input to the chassis is an input error naming the field, the value and the rule: an
 //! obstacle the wheel cannot climb, a speed or step that is not positive, a centre of mass
-//! outside the wheelbase.
+//! outside the wheelbase, too few radial springs.
 
 use boomdyn::chassis::{run_crossing, ChassisWorld, CrossingConfig, WorldOptions};
 use boomdyn::model::{load_model, parse_model, DEFAULT_MODEL_TOML};
@@ -65,4 +65,18 @@ fn centre_of_mass_outside_the_wheelbase() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("chassis.rear_wheel_mass_kg"), "{e}");
+}
+
+#[test]
+fn too_few_radial_springs() {
+    use boomdyn::chassis::{DamperOnset, RadialSprings, TyreContact, TyreModel};
+    let model = load_model(None).unwrap();
+    let tyre = TyreModel {
+        contact: TyreContact::RadialSprings(RadialSprings { count: 3 }),
+        damper_onset: DamperOnset::Immediate,
+    };
+    let e = ChassisWorld::with_tyre(&model, &options(), tyre).unwrap_err();
+    let msg = e.to_string();
+    assert!(matches!(e, InputError::Invalid { .. }), "{msg}");
+    assert!(msg.contains("radial_springs") && msg.contains('3'), "{msg}");
 }

@@ -590,9 +590,10 @@ pub fn wheel_radius(model: &Model, findings: &mut Findings) -> Result<Section, E
              first lobe's peak and impulse (the climb); the landing peak, the largest force of \
              the run, is a short spike set by how the tyre's damper acts at touch-down (a \
              modelling detail, not a property of the crossing) and is kept in the table only. \
-             Modelling choices that these figures rest on, not measured: the tyre is one \
-             radial spring-damper on the enveloping circle (a distributed radial-spring tyre \
-             would spread the edge's contact; not run here); the forward-speed lock holds the \
+             Modelling choices that these figures rest on: the tyre is one radial \
+             spring-damper on the enveloping circle (the section \"Tyre model uncertainty\" \
+             measures a distributed radial-spring tyre and the damper's onset against it); the \
+             forward-speed lock holds the \
              speed whatever the climb costs, so it absorbs the edge force's longitudinal \
              impulse instead of slowing the sprayer; and the centre of mass sits at axle height \
              (not reported), which keeps that longitudinal force from pitching the body.\n\n\

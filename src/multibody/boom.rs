@@ -325,6 +325,32 @@ impl BoomOperator {
         n1 * get(0) + n2 * get(1) + n3 * get(2) + n4 * get(3)
     }
 
+    /// The deflection at distance `s` (m) from the root as a sparse row on the stepped
+    /// coordinates, `(index, coefficient)`: the Hermite shape functions of the element holding
+    /// the point, through the modes for a modal boom.
+    pub fn deflection_row(&self, s: f64) -> Vec<(usize, f64)> {
+        let h = self.mesh.element_length();
+        let e = ((s / h).floor() as usize).min(self.mesh.elements - 1);
+        let xi = ((s - e as f64 * h) / h).clamp(0.0, 1.0);
+        let d = self.mesh.element_dofs(e);
+        let (x2, x3) = (xi * xi, xi * xi * xi);
+        let n = [
+            1.0 - 3.0 * x2 + 2.0 * x3,
+            h * (xi - 2.0 * x2 + x3),
+            3.0 * x2 - 2.0 * x3,
+            h * (x3 - x2),
+        ];
+        let dofs: Vec<(usize, f64)> = (0..4).filter_map(|k| d[k].map(|i| (i, n[k]))).collect();
+        match &self.ops {
+            Operators::Full { .. } => dofs,
+            Operators::Modal { shapes, .. } => shapes
+                .iter()
+                .enumerate()
+                .map(|(m, phi)| (m, dofs.iter().map(|(i, c)| c * phi[*i]).sum()))
+                .collect(),
+        }
+    }
+
     /// Tip deflection from the state, m.
     pub fn tip(&self, s: &BoomState) -> f64 {
         match &self.ops {

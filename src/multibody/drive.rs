@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use super::layout::{Layout, LayoutOptions, WHEEL_NAMES};
 use super::road::{BlockRoad, BlockSide, ContactModel, RoadProfile};
-use super::world::{BoomCoupling, DriveWorld, Sample, WorldOptions};
+use super::world::{AxisSampler, BoomCoupling, DriveWorld, Sample, WorldOptions};
 use crate::error::{Error, InputError};
 use crate::model::Model;
 
@@ -260,7 +260,8 @@ pub fn run_layout(
     let nozzle_y = nozzle_positions(layout);
     let mut samples = Vec::with_capacity(steps + 1);
     let mut nozzles = Vec::with_capacity(steps + 1);
-    let nozzle_row = |w: &DriveWorld| w.axis_displacements(&nozzle_y);
+    let sampler = AxisSampler::new(&world, &nozzle_y);
+    let nozzle_row = |w: &DriveWorld| sampler.displacements(w);
     samples.push(world.sample());
     nozzles.push(nozzle_row(&world));
     for k in 0..steps {

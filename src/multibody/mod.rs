@@ -9,6 +9,7 @@ pub mod linear;
 
 pub use layout::{BodyLayout, BoomsLayout, FrameLayout, Layout, LayoutOptions, WheelLayout};
 pub mod boom;
+pub mod chain;
 pub mod drive;
 pub mod files;
 pub mod road;

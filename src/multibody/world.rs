@@ -1,10 +1,9 @@
-//! The rapier world of the flexible multibody sprayer and one time step (PHYSICS.md, "The
-//! flexible multibody model").
+//! The multibody world of the flexible sprayer and one time step (PHYSICS.md, "The flexible
+//! multibody model").
 //!
 //! ## Bodies and joints (rapier multibody joints: exact reduced coordinates)
-//! rapier's multibody joints allow at most one free rotation per joint, and a dynamic root's
-//! locked axes are not honoured (its root joint is free), so the chassis's three free motions
-//! are a chain from a fixed root:
+//! rapier's multibody joints allow at most one free rotation per joint, so the chassis's three
+//! free motions are a chain from a fixed root ([`super::chain`]):
 //!
 //! - root (fixed) -> carrier (translation along z and rotation about y at the chassis centre of
 //!   mass: heave and pitch) -> chassis (rotation about x: roll). The carrier is a massless
@@ -12,34 +11,57 @@
 //!   chassis: below every tolerance). The chassis orientation is `R_y(pitch) R_x(roll)`, so
 //!   yaw is held exactly.
 //! - chassis -> frame (translation along the chassis z axis and, unless locked, rotation about
-//!   the chassis x axis, at the mount). All other relative motion is held exactly.
+//!   the chassis x axis, at the mount). All other relative motion is held exactly. The frame
+//!   link carries m2 and the booms' rigid mass (at the mount) and roll inertia.
 //!
 //! Constant forward speed: the world is the frame moving with the sprayer at speed `v`
 //! (Galilean: a uniform translation adds no inertia force), and the road is read at
 //! `x_world = x + v t`. Lateral motion is held by the chain.
 //!
-//! ## Forces (all applied by this module, held over the step; rapier's gravity is off)
-//! - weights: chassis `M_c g` at its centre of mass, frame `m2 g` at its centre of mass, both
-//!   booms' `2 rho A L g` at the mount;
-//! - tyres: vertical `max(0, k delta + c delta')` at each hub ([`super::road`]);
-//! - suspension: `P - k2 dz - c2 dz'` along the chassis z axis on the frame at the mount and
-//!   its opposite on the chassis (P = (m2 + 2 rho A L) g, the static load); roll
-//!   `-k_phi dphi - c_phi dphi'` about the chassis x axis, equal and opposite;
-//! - booms ([`super::boom`]): their elastic reaction through the condensed effective mass: the
-//!   frame body carries the booms' rigid mass and inertia less `b1^T S^-1 b1` per boom (a
-//!   point mass removed at the mount) and less `b2^T S^-1 b2` of roll inertia, plus the known
-//!   force `-b1^T y` and moment `-sigma b2^T y`. The removed point mass would also lighten
-//!   the frame fore-aft and sideways, where the booms are rigid: that share is given back as
-//!   the inertia force `-dm (a - n (n . a))` with the mount's acceleration of the previous step (a lag
-//!   on a correction of order 1e-3 of the pitch and roll inertia).
+//! ## Equations (Lagrange's, in the joint coordinates q)
+//! `M(q) q'' + h(q, q') = Q(q, q', t) + Q_boom`, with rapier's kinematics giving `M`, `h` and
+//! the Jacobians ([`super::chain`]), and the generalized forces
+//! - weights: chassis `M_c g` at its centre of mass, frame link `(m2 + 2 rho A L) g` at its;
+//! - tyres: vertical `max(0, k delta + c delta')` at each hub ([`super::road`]), through the
+//!   hub's row of the chassis Jacobian;
+//! - suspension: the internal pair along the chassis z axis does work on the frame-heave
+//!   coordinate alone, `P - k2 dz - c2 dz'` (P = (m2 + 2 rho A L) g, the static load); roll
+//!   `-k_phi dphi - c_phi dphi'` on the frame-roll coordinate;
+//! - booms ([`super::boom`]): their elastic reaction along the frame's z axis at the mount and
+//!   about its x axis, `-b1^T w''` and `-sigma b2^T w''`, with the boom's Newmark acceleration
+//!   affine in the frame's: `w'' = y - s1 (A + g_z) - sigma s2 phi''`, `A` and `phi''` the
+//!   mount's acceleration along the frame's z axis and the frame's roll acceleration, both
+//!   `row . q'' + bias`. So the reaction is a known force plus an added mass `-b1^T s1` on the
+//!   mount's z row and `-b2^T s2` on the frame's roll row of `M`: the exchange is implicit and
+//!   exact in every direction (the booms' cross terms cancel between the mirrored pair).
 //!
-//! rapier integrates (symplectic Euler, one substep). The booms are then stepped with the
-//! frame's acceleration over that step, `(v_{n+1} - v_n) / dt` at the mount, so the boom and
-//! the frame see the same acceleration: the exchange is implicit.
+//! ## Integrator (second order)
+//! Newmark's central-difference member (beta = 0, gamma = 1/2; velocity Verlet) on `q`, with
+//! the velocity-dependent forces implicit: from `(q_n, q'_n, q''_n)`
+//!
+//! `q_{n+1} = q_n + dt q'_n + dt^2/2 q''_n`, `q'* = q'_n + dt/2 q''_n`,
+//!
+//! `(M_eff + dt/2 D) q''_{n+1} = Q(q_{n+1}, q'*, t_{n+1}) - h(q_{n+1}, q'*) + Q_boom,known`,
+//! `q'_{n+1} = q'* + dt/2 q''_{n+1}`,
+//!
+//! `D = -dQ/dq'` the dampers' (tyres in contact, suspension, roll), exact for forces linear in
+//! the velocity; `h`'s velocity products are read at `q'*` (an `O(dt)` change of a term of
+//! order `w^2`, far below the step's error). The booms take the same step (Newmark average
+//! acceleration, beta = 1/4) with the frame's `q''_{n+1}`. Both are second order; the
+//! central difference is explicit in `q` and stable for `w dt < 2` (the stiffest chassis mode
+//! is near 60 rad/s; the booms' stiff modes are in their implicit partition). It replaces
+//! rapier's pipeline step (symplectic Euler, first order, and the broad phase, islands and
+//! solver of a world without contacts): rapier supplies the chassis's kinematics and inertia.
+//!
+//! The tyre force reported is the law at the new state, `max(0, k delta + c delta')` with
+//! `q'_{n+1}`.
 
 use rapier3d_f64::prelude::*;
 
 use super::boom::{BoomOperator, BoomState};
+use super::chain::{
+    solve, Chain, Gen, CARRIER, CHASSIS, FRAME, FRAME_HEAVE, FRAME_ROLL, HEAVE, NQ, PITCH, ROLL,
+};
 use super::layout::Layout;
 use super::road::{ContactModel, RoadProfile, Track};
 use crate::error::{Error, NumericalError};
@@ -68,20 +90,11 @@ pub struct WorldOptions {
     pub contact: ContactModel,
     /// Boom coupling.
     pub coupling: BoomCoupling,
-    /// Vertical velocity given to the sprayer by an impulse on the chassis over the first step,
-    /// m/s (0 = at rest; the energy check).
+    /// Vertical velocity of the whole sprayer at t = 0 (a rigid heave of the chain from its
+    /// static equilibrium), m/s (0 = at rest; the energy check).
     pub initial_heave_velocity: f64,
     /// `true` switches every damper off (tyres, suspension, roll, booms): the energy check.
     pub dampers_off: bool,
-}
-
-#[derive(Debug, Clone, Copy)]
-struct Wheel {
-    local_hub: Vector,
-    stiffness: f64,
-    damping: f64,
-    radius: f64,
-    track: Track,
 }
 
 /// One step's outputs, SI, every displacement from static equilibrium.
@@ -105,46 +118,6 @@ pub struct Sample {
     pub tip_rel: [f64; 2],
     /// Tyre forces, N, in the contract's wheel order.
     pub wheel_force: [f64; 4],
-}
-
-/// The world.
-pub struct DriveWorld {
-    world: PhysicsWorld,
-    chassis: RigidBodyHandle,
-    frame: RigidBodyHandle,
-    carrier_joint: MultibodyJointHandle,
-    chassis_joint: MultibodyJointHandle,
-    frame_joint: MultibodyJointHandle,
-    layout: Layout,
-    options: WorldOptions,
-    road: Box<dyn RoadProfile>,
-    wheels: [Wheel; 4],
-    boom: BoomOperator,
-    booms: [BoomState; 2],
-    /// Removed point mass at the mount (both booms), kg.
-    added_mass: f64,
-    /// Preload of the suspension, N.
-    preload: f64,
-    /// Frame (m2 + rigid booms) true mass properties about the frame origin (mount), local.
-    frame_true: MassProperties,
-    prev_mount_acceleration: Vector,
-    chassis_com0: Vector,
-    mount0: Vector,
-    steps: usize,
-    roll_locked: bool,
-    last_forces: [f64; 4],
-    /// Free-DOF static sag and its tip value (the datum of every boom output).
-    static_deflection: Vec<f64>,
-    static_tip: f64,
-}
-
-impl std::fmt::Debug for DriveWorld {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("DriveWorld")
-            .field("layout", &self.layout)
-            .field("steps", &self.steps)
-            .finish_non_exhaustive()
-    }
 }
 
 fn v3(a: [f64; 3]) -> Vector {
@@ -186,6 +159,68 @@ fn mass_properties(parts: &[(f64, Vector, [f64; 3])]) -> MassProperties {
     MassProperties::with_inertia_matrix(com, mass, m)
 }
 
+#[derive(Debug, Clone, Copy)]
+struct Wheel {
+    local_hub: Vector,
+    stiffness: f64,
+    damping: f64,
+    radius: f64,
+    track: Track,
+}
+
+/// A tyre's contact at the current configuration.
+#[derive(Debug, Clone, Copy)]
+struct Contact {
+    /// Tyre deflection, m (negative: off the road).
+    deflection: f64,
+    /// Slope of the effective road.
+    slope: f64,
+    /// The hub's vertical and fore-aft velocity rows.
+    row_z: Gen,
+    row_x: Gen,
+}
+
+/// The world.
+pub struct DriveWorld {
+    chain: Chain,
+    layout: Layout,
+    options: WorldOptions,
+    road: Box<dyn RoadProfile>,
+    wheels: [Wheel; 4],
+    boom: BoomOperator,
+    booms: [BoomState; 2],
+    /// Removed point mass at the mount (both booms), kg.
+    added_mass: f64,
+    /// Removed roll inertia (both booms), kg m^2.
+    added_roll: f64,
+    /// Preload of the suspension, N.
+    preload: f64,
+    /// Generalized velocity and acceleration.
+    v: Gen,
+    a: Gen,
+    /// Centre of mass of each link at static equilibrium.
+    com0: [Vector; 3],
+    mount0: Vector,
+    steps: usize,
+    roll_locked: bool,
+    contacts: [Contact; 4],
+    last_forces: [f64; 4],
+    /// Free-DOF static sag and its tip value (the datum of every boom output).
+    static_deflection: Vec<f64>,
+    static_tip: f64,
+}
+
+impl std::fmt::Debug for DriveWorld {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("DriveWorld")
+            .field("layout", &self.layout)
+            .field("steps", &self.steps)
+            .finish_non_exhaustive()
+    }
+}
+
+const Z: Vector = Vector::Z;
+
 impl DriveWorld {
     /// Builds the world at static equilibrium on `road`.
     pub fn new(
@@ -194,27 +229,17 @@ impl DriveWorld {
         options: &WorldOptions,
     ) -> Result<Self, Error> {
         let g = layout.gravity_m_s2;
-        let boom = BoomOperator::new(&layout.booms, options.dt, g)?;
         let mut booms_layout = layout.booms;
         if options.dampers_off {
             booms_layout.rayleigh_alpha = 0.0;
             booms_layout.rayleigh_beta = 0.0;
         }
-        let boom = if options.dampers_off {
-            BoomOperator::new(&booms_layout, options.dt, g)?
-        } else {
-            boom
-        };
+        let boom = BoomOperator::new(&booms_layout, options.dt, g)?;
         let two_way = options.coupling == BoomCoupling::TwoWay;
-        let added_mass = if two_way {
-            2.0 * boom.added_mass()
+        let (added_mass, added_roll) = if two_way {
+            (2.0 * boom.added_mass(), 2.0 * boom.added_roll_inertia())
         } else {
-            0.0
-        };
-        let added_roll = if two_way {
-            2.0 * boom.added_roll_inertia()
-        } else {
-            0.0
+            (0.0, 0.0)
         };
         let com_c = v3(layout.chassis.com_m);
         let mount = v3(layout.frame.mount_m);
@@ -222,25 +247,16 @@ impl DriveWorld {
         let boom_mass = boom.mass();
         let boom_roll = 2.0 * boom.rigid_roll_inertia();
         let frame_com_local = v3(f.com_m) - mount;
-        let true_parts = [
+        let frame_true = mass_properties(&[
             (f.mass_kg, frame_com_local, f.inertia_kg_m2),
             (2.0 * boom_mass, Vector::ZERO, [boom_roll, 0.0, boom_roll]),
-        ];
-        let frame_true = mass_properties(&true_parts);
-        let sim_parts = [
-            true_parts[0],
-            true_parts[1],
-            (-added_mass, Vector::ZERO, [-added_roll, 0.0, 0.0]),
-        ];
-        let frame_sim = mass_properties(&sim_parts);
+        ]);
 
-        let mut world = PhysicsWorld::new();
-        world.gravity = Vector::ZERO;
-        world.integration_parameters.dt = options.dt;
-        world.integration_parameters.num_solver_iterations = 1;
-        let root = world.insert_body(RigidBodyBuilder::fixed());
+        let mut bodies = RigidBodySet::new();
+        let mut joints = MultibodyJointSet::new();
+        let root = bodies.insert(RigidBodyBuilder::fixed());
         let tiny = CARRIER_MASS_KG;
-        let carrier = world.insert_body(
+        let carrier = bodies.insert(
             RigidBodyBuilder::dynamic()
                 .translation(com_c)
                 .additional_mass_properties(MassProperties::new(
@@ -251,7 +267,7 @@ impl DriveWorld {
                 .can_sleep(false),
         );
         let c = &layout.chassis;
-        let chassis = world.insert_body(
+        let chassis = bodies.insert(
             RigidBodyBuilder::dynamic()
                 .translation(com_c)
                 .additional_mass_properties(MassProperties::new(
@@ -261,25 +277,14 @@ impl DriveWorld {
                 ))
                 .can_sleep(false),
         );
-        let frame = world.insert_body(
+        let frame = bodies.insert(
             RigidBodyBuilder::dynamic()
                 .translation(mount)
-                .additional_mass_properties(frame_sim)
+                .additional_mass_properties(frame_true)
                 .can_sleep(false),
         );
-        // rapier sums the additional mass properties lazily, at the next step; the forces of
-        // the first step need the right centres of mass now
-        {
-            let PhysicsWorld {
-                bodies, colliders, ..
-            } = &mut world;
-            for h in [carrier, chassis, frame] {
-                bodies[h].recompute_mass_properties_from_colliders(colliders);
-            }
-        }
         let free = |axes: JointAxesMask| JointAxesMask::all() & !axes;
-        let carrier_joint = world
-            .multibody_joints
+        joints
             .insert(
                 root,
                 carrier,
@@ -289,8 +294,7 @@ impl DriveWorld {
                 true,
             )
             .expect("a fixed root and a new body form a multibody");
-        let chassis_joint = world
-            .multibody_joints
+        joints
             .insert(
                 carrier,
                 chassis,
@@ -304,8 +308,7 @@ impl DriveWorld {
         } else {
             JointAxesMask::LIN_Z | JointAxesMask::ANG_X
         };
-        let frame_joint = world
-            .multibody_joints
+        joints
             .insert(
                 chassis,
                 frame,
@@ -315,6 +318,7 @@ impl DriveWorld {
                 true,
             )
             .expect("the chain is a tree");
+        let chain = Chain::new(bodies, joints, [carrier, chassis, frame])?;
         let wheels = [0, 1, 2, 3].map(|i| {
             let w = &layout.wheels[i];
             Wheel {
@@ -334,13 +338,17 @@ impl DriveWorld {
             }
         });
         let booms = [boom.static_state(1.0), boom.static_state(-1.0)];
+        let mut v = [0.0; NQ];
+        v[HEAVE] = options.initial_heave_velocity;
+        let com0 = [CARRIER, CHASSIS, FRAME].map(|i| chain.link(i).com);
+        let no_contact = Contact {
+            deflection: 0.0,
+            slope: 0.0,
+            row_z: [0.0; NQ],
+            row_x: [0.0; NQ],
+        };
         let mut out = Self {
-            world,
-            chassis,
-            frame,
-            carrier_joint,
-            chassis_joint,
-            frame_joint,
+            chain,
             layout: layout.clone(),
             options: *options,
             road,
@@ -348,20 +356,23 @@ impl DriveWorld {
             boom,
             booms,
             added_mass,
+            added_roll,
             preload: (f.mass_kg + 2.0 * boom_mass) * g,
-            frame_true,
-            prev_mount_acceleration: Vector::ZERO,
-            chassis_com0: com_c,
+            v,
+            a: [0.0; NQ],
+            com0,
             mount0: mount,
             steps: 0,
             roll_locked,
+            contacts: [no_contact; 4],
             last_forces: [0.0; 4],
             static_deflection: Vec::new(),
             static_tip: 0.0,
         };
         out.static_deflection = out.boom.deflection(&out.boom.static_state(1.0));
         out.static_tip = out.boom.static_tip();
-        out.last_forces = out.tyre_forces()?;
+        out.contacts = out.contacts()?;
+        out.last_forces = out.tyre_forces(&out.v);
         Ok(out)
     }
 
@@ -380,74 +391,37 @@ impl DriveWorld {
         &self.booms
     }
 
+    /// The kinematic chain (rapier's multibody) at the current state.
+    pub fn chain(&self) -> &Chain {
+        &self.chain
+    }
+
+    /// Generalized velocities.
+    pub fn velocities(&self) -> &Gen {
+        &self.v
+    }
+
     /// Simulated time, s.
     pub fn time(&self) -> f64 {
         self.steps as f64 * self.options.dt
     }
 
-    fn body(&self, h: RigidBodyHandle) -> &RigidBody {
-        &self.world.bodies[h]
-    }
-
-    fn joint_coords(&self, h: MultibodyJointHandle) -> ([f64; 6], Vec<f64>) {
-        let (mb, id) = self.world.multibody_joints.get(h).expect("joint exists");
-        let link = mb.link(id).expect("link exists");
-        let c = link.joint().coords();
-        let v = mb.joint_velocity(link);
-        (
-            [c[0], c[1], c[2], c[3], c[4], c[5]],
-            v.iter().copied().collect(),
-        )
-    }
-
-    /// Current velocities from the multibody's generalized velocities (rapier refreshes the
-    /// links' rigid-body velocities only at the start of the next step): `(chassis centre of
-    /// mass velocity, chassis angular velocity, frame angular velocity, frame joint rate)`.
-    fn velocities(&self) -> (Vector, Vector, Vector, Vector) {
-        let (_, cv) = self.joint_coords(self.carrier_joint);
-        let (_, rv) = self.joint_coords(self.chassis_joint);
-        let (_, fv) = self.joint_coords(self.frame_joint);
-        let rot = *self.body(self.chassis).rotation();
-        let n_x = rot * Vector::X;
-        let n_z = rot * Vector::Z;
-        let v_c = Vector::new(0.0, 0.0, cv[0]);
-        let w_c = Vector::new(0.0, cv[1], 0.0) + n_x * rv[0];
-        let droll = if self.roll_locked { 0.0 } else { fv[1] };
-        let w_f = w_c + n_x * droll;
-        (v_c, w_c, w_f, n_z * fv[0])
-    }
-
-    /// Velocity of a point fixed on the chassis, world.
-    fn chassis_point_velocity(&self, p: Vector) -> Vector {
-        let (v_c, w_c, _, _) = self.velocities();
-        v_c + w_c.cross(p - self.body(self.chassis).translation())
-    }
-
-    /// Velocity of a point fixed on the frame, world.
-    fn frame_point_velocity(&self, p: Vector) -> Vector {
-        let (_, _, w_f, rel) = self.velocities();
-        let m = self.body(self.frame).translation();
-        self.chassis_point_velocity(m) + rel + w_f.cross(p - m)
-    }
-
-    fn hub(&self, w: &Wheel) -> Vector {
-        self.body(self.chassis)
-            .position()
-            .transform_point(w.local_hub)
-    }
-
-    /// Tyre forces of the current state, N (vertical, up).
-    fn tyre_forces(&self) -> Result<[f64; 4], NumericalError> {
+    /// The tyres' contacts at the current configuration and time.
+    fn contacts(&self) -> Result<[Contact; 4], NumericalError> {
         let speed = self.options.speed;
         let t = self.time();
-        let mut out = [0.0; 4];
-        for (w, f) in self.wheels.iter().zip(&mut out) {
-            let hub = self.hub(w);
-            let vel = self.chassis_point_velocity(hub);
+        let ch = self.chain.link(CHASSIS);
+        let mut out = [Contact {
+            deflection: 0.0,
+            slope: 0.0,
+            row_z: [0.0; NQ],
+            row_x: [0.0; NQ],
+        }; 4];
+        for (w, c) in self.wheels.iter().zip(&mut out) {
+            let hub = ch.pose.transform_point(w.local_hub);
             let x = hub.x + speed * t;
             let contact = self.options.contact;
             let road = contact.effective_height(self.road.as_ref(), w.track, x, w.radius);
-            let slope = contact.effective_slope(self.road.as_ref(), w.track, x, w.radius);
             let deflection = road - (hub.z - w.radius);
             if deflection >= w.radius {
                 return Err(NumericalError::Diverged {
@@ -456,129 +430,137 @@ impl DriveWorld {
                     detail: format!("a tyre was pressed flat (deflection {deflection:.4} m)"),
                 });
             }
+            c.deflection = deflection;
             if deflection > 0.0 {
-                let rate = slope * (speed + vel.x) - vel.z;
-                *f = (w.stiffness * deflection + w.damping * rate).max(0.0);
+                c.slope = contact.effective_slope(self.road.as_ref(), w.track, x, w.radius);
+                c.row_z = ch.point_row(hub, Z);
+                c.row_x = ch.point_row(hub, Vector::X);
             }
         }
         Ok(out)
     }
 
-    fn frame_axes(&self) -> (Vector, Vector) {
-        let r = self.body(self.frame).rotation();
-        (*r * Vector::Z, *r * Vector::X)
+    /// Tyre forces of the current contacts at the velocity `v`, N (vertical, up).
+    fn tyre_forces(&self, v: &Gen) -> [f64; 4] {
+        let speed = self.options.speed;
+        std::array::from_fn(|i| {
+            let (w, c) = (&self.wheels[i], &self.contacts[i]);
+            if c.deflection <= 0.0 {
+                return 0.0;
+            }
+            let rate = c.slope * (speed + dot(&c.row_x, v)) - dot(&c.row_z, v);
+            (w.stiffness * c.deflection + w.damping * rate).max(0.0)
+        })
     }
 
-    fn mount_velocity(&self) -> Vector {
-        self.frame_point_velocity(self.body(self.frame).translation())
+    /// The frame's axes (z, x), the mount's z row, the frame's roll row, and the bias of the
+    /// mount's acceleration along z and of the roll acceleration.
+    fn frame_rows(&self, bias: &[(Vector, Vector); 3]) -> (Vector, Gen, Gen, f64, f64) {
+        let fr = self.chain.link(FRAME);
+        let (nz, nx) = (fr.pose.rotation * Z, fr.pose.rotation * Vector::X);
+        let mount = fr.pose.translation;
+        let row_z = fr.point_row(mount, nz);
+        let row_x = fr.angular_row(nx);
+        let (bl, ba) = bias[FRAME];
+        let (_, w) = fr.velocity(&self.v);
+        let r = mount - fr.com;
+        let bias_mount = bl + ba.cross(r) + w.cross(w.cross(r));
+        (nz, row_z, row_x, nz.dot(bias_mount), nx.dot(ba))
     }
 
     /// Advances one step. Returns the sample at the new time.
     pub fn step(&mut self) -> Result<Sample, Error> {
         let dt = self.options.dt;
         let g = self.layout.gravity_m_s2;
-        let forces = self.tyre_forces()?;
-        let hubs: Vec<Vector> = self.wheels.iter().map(|w| self.hub(w)).collect();
-        let (fc, fv) = self.joint_coords(self.frame_joint);
-        let dz = fc[2];
-        let dz_rate = fv[0];
-        let (droll, droll_rate) = if self.roll_locked {
-            (0.0, 0.0)
-        } else {
-            (fc[3], fv[1])
-        };
+        let n = self.chain.ndofs();
+        // predictor
+        let mut q1 = *self.chain.coordinates();
+        let mut vs = self.v;
+        for k in 0..n {
+            q1[k] += dt * self.v[k] + 0.5 * dt * dt * self.a[k];
+            vs[k] += 0.5 * dt * self.a[k];
+        }
+        let bias = self.chain.move_to(&q1, &vs);
+        self.steps += 1;
+        self.v = vs;
+        self.contacts = self.contacts()?;
+        let mut m = self.chain.mass_matrix();
+        let mut rhs = self.chain.velocity_product_force(&vs, &bias);
+        rhs.iter_mut().for_each(|h| *h = -*h);
+        let mut damping = [[0.0; NQ]; NQ];
+        // weights
+        for i in [CHASSIS, FRAME] {
+            let l = self.chain.link(i);
+            axpy(-l.mass * g, &l.point_row(l.com, Z), &mut rhs);
+        }
+        // tyres
+        let forces = self.tyre_forces(&vs);
+        for ((w, c), f) in self.wheels.iter().zip(&self.contacts).zip(forces) {
+            if f > 0.0 {
+                axpy(f, &c.row_z, &mut rhs);
+                for (a, row) in damping.iter_mut().enumerate() {
+                    for (b, d) in row.iter_mut().enumerate() {
+                        *d += w.damping * c.row_z[a] * (c.row_z[b] - c.slope * c.row_x[b]);
+                    }
+                }
+            }
+        }
+        // suspension
+        let q = *self.chain.coordinates();
         let fl = self.layout.frame;
         let damp = !self.options.dampers_off;
-        let susp = self.preload
-            - fl.stiffness_n_per_m * dz
-            - if damp {
-                fl.damping_n_s_per_m * dz_rate
-            } else {
-                0.0
-            };
-        let roll_moment = if self.roll_locked {
-            0.0
+        let (c2, c_roll) = if damp {
+            (fl.damping_n_s_per_m, fl.roll_damping_n_m_s_per_rad)
         } else {
-            -fl.roll_stiffness_n_m_per_rad.unwrap_or(0.0) * droll
-                - if damp {
-                    fl.roll_damping_n_m_s_per_rad * droll_rate
-                } else {
-                    0.0
-                }
+            (0.0, 0.0)
         };
-        let chassis_rot = *self.body(self.chassis).rotation();
-        let (nc_z, nc_x) = (chassis_rot * Vector::Z, chassis_rot * Vector::X);
-        let (nf_z, nf_x) = self.frame_axes();
-        let mount = self.body(self.frame).translation();
-        let v_mount0 = self.mount_velocity();
-        let w_frame0 = self.velocities().2;
+        rhs[FRAME_HEAVE] +=
+            self.preload - fl.stiffness_n_per_m * q[FRAME_HEAVE] - c2 * vs[FRAME_HEAVE];
+        damping[FRAME_HEAVE][FRAME_HEAVE] += c2;
+        if !self.roll_locked {
+            rhs[FRAME_ROLL] += -fl.roll_stiffness_n_m_per_rad.unwrap_or(0.0) * q[FRAME_ROLL]
+                - c_roll * vs[FRAME_ROLL];
+            damping[FRAME_ROLL][FRAME_ROLL] += c_roll;
+        }
+        // booms: known reaction and added mass
+        let (nz, row_z, row_x, bias_z, bias_roll) = self.frame_rows(&bias);
         let two_way = self.options.coupling == BoomCoupling::TwoWay;
         let (mut boom_force, mut boom_moment) = (0.0, 0.0);
         for s in &mut self.booms {
-            let (f, m) = self.boom.begin_step(s);
+            let (f, mo) = self.boom.begin_step(s);
             boom_force += f;
-            boom_moment += m;
+            boom_moment += mo;
         }
-        let frame_com = self
-            .body(self.frame)
-            .position()
-            .transform_point(v3(self.layout.frame.com_m) - self.mount0);
-        {
-            let ch = &mut self.world.bodies[self.chassis];
-            ch.reset_forces(false);
-            ch.reset_torques(false);
-            ch.add_force(
-                Vector::new(0.0, 0.0, -self.layout.chassis.mass_kg * g),
-                false,
-            );
-            if self.steps == 0 && self.options.initial_heave_velocity != 0.0 {
-                // the initial heave: an impulse over the first step
-                let total = self.layout.total_mass_kg();
-                ch.add_force(
-                    Vector::new(0.0, 0.0, total * self.options.initial_heave_velocity / dt),
-                    false,
-                );
-            }
-            for (hub, f) in hubs.iter().zip(&forces) {
-                ch.add_force_at_point(Vector::new(0.0, 0.0, *f), *hub, false);
-            }
-            ch.add_force_at_point(-susp * nc_z, mount, false);
-            ch.add_torque(-roll_moment * nc_x, false);
-        }
-        {
-            let boom_weight = 2.0 * self.boom.mass() * g;
-            let dm = self.added_mass;
-            let a_prev = self.prev_mount_acceleration;
-            let fr = &mut self.world.bodies[self.frame];
-            fr.reset_forces(false);
-            fr.reset_torques(false);
-            fr.add_force_at_point(
-                Vector::new(0.0, 0.0, -self.layout.frame.mass_kg * g),
-                frame_com,
-                false,
-            );
-            fr.add_force_at_point(Vector::new(0.0, 0.0, -boom_weight), mount, false);
-            fr.add_force_at_point(susp * nc_z, mount, false);
-            fr.add_torque(roll_moment * nc_x, false);
-            if two_way {
-                let known = boom_force + dm * g * nf_z.z;
-                let horizontal = a_prev - nf_z * nf_z.dot(a_prev);
-                fr.add_force_at_point(nf_z * known - horizontal * dm, mount, false);
-                fr.add_torque(nf_x * boom_moment, false);
+        if two_way {
+            let (dm, di) = (self.added_mass, self.added_roll);
+            axpy(boom_force + dm * (bias_z + g * nz.z), &row_z, &mut rhs);
+            axpy(boom_moment + di * bias_roll, &row_x, &mut rhs);
+            for a in 0..n {
+                for b in 0..n {
+                    m[a][b] -= dm * row_z[a] * row_z[b] + di * row_x[a] * row_x[b];
+                }
             }
         }
-        self.world.step();
-        self.steps += 1;
-        let v_mount1 = self.mount_velocity();
-        let w_frame1 = self.velocities().2;
-        let a = (v_mount1 - v_mount0) / dt;
-        let specific = nf_z.dot(a) + g * nf_z.z;
-        let roll_acc = nf_x.dot(w_frame1 - w_frame0) / dt;
+        for a in 0..n {
+            for b in 0..n {
+                m[a][b] += 0.5 * dt * damping[a][b];
+            }
+        }
+        let a1 = solve(&m, &rhs, n).ok_or_else(|| NumericalError::Diverged {
+            time: self.time(),
+            step: self.steps,
+            detail: "the chain's effective mass matrix is singular".into(),
+        })?;
+        for k in 0..n {
+            self.v[k] = vs[k] + 0.5 * dt * a1[k];
+        }
+        self.a = a1;
+        let specific = dot(&row_z, &a1) + bias_z + g * nz.z;
+        let roll_acc = dot(&row_x, &a1) + bias_roll;
         for s in &mut self.booms {
             self.boom.end_step(s, specific, roll_acc);
         }
-        self.prev_mount_acceleration = a;
-        self.last_forces = self.tyre_forces()?;
+        self.last_forces = self.tyre_forces(&self.v);
         let sample = self.sample();
         let finite = [
             sample.heave,
@@ -601,40 +583,19 @@ impl DriveWorld {
     }
 
     /// Vertical displacement of the boom axis at each lateral `y` (m, world at rest) from
-    /// static equilibrium: the frame's exact rigid motion plus the elastic deflection
-    /// (Hermite shape functions of the element holding the point) outside the centre section,
-    /// which moves rigidly with the frame.
+    /// static equilibrium (see [`AxisSampler`]).
     pub fn axis_displacements(&self, ys: &[f64]) -> Vec<f64> {
-        let pose = self.body(self.frame).position();
-        let (nf_z, _) = self.frame_axes();
-        let yr = self.boom.root_offset();
-        let u = [
-            self.boom.deflection(&self.booms[0]),
-            self.boom.deflection(&self.booms[1]),
-        ];
-        let u0 = &self.static_deflection;
-        ys.iter()
-            .map(|&y| {
-                let rigid = pose.transform_point(Vector::new(0.0, y, 0.0)).z - self.mount0.z;
-                if y.abs() < yr {
-                    return rigid;
-                }
-                let i = if y > 0.0 { 0 } else { 1 };
-                let s = (y.abs() - yr).min(self.boom.length());
-                rigid + nf_z.z * self.boom.deflection_at(&u[i], s) - self.boom.deflection_at(u0, s)
-            })
-            .collect()
+        AxisSampler::new(self, ys).displacements(self)
     }
 
     /// The current sample.
     pub fn sample(&self) -> Sample {
-        let (cc, _) = self.joint_coords(self.carrier_joint);
-        let (rc, _) = self.joint_coords(self.chassis_joint);
-        let (fc, _) = self.joint_coords(self.frame_joint);
-        let roll = rc[3];
-        let droll = if self.roll_locked { 0.0 } else { fc[3] };
-        let pose = self.body(self.frame).position();
-        let (nf_z, _) = self.frame_axes();
+        let q = self.chain.coordinates();
+        let roll = q[ROLL];
+        let droll = if self.roll_locked { 0.0 } else { q[FRAME_ROLL] };
+        let fr = self.chain.link(FRAME);
+        let pose = fr.pose;
+        let nz = pose.rotation * Z;
         let reach = self.boom.root_offset() + self.boom.length();
         let static_tip = self.static_tip;
         let mut tip_abs = [0.0; 2];
@@ -642,17 +603,17 @@ impl DriveWorld {
         for (i, sigma) in [(0usize, 1.0), (1, -1.0)] {
             let w = self.boom.tip(&self.booms[i]);
             let rigid = pose.transform_point(Vector::new(0.0, sigma * reach, 0.0)).z;
-            let z = rigid + nf_z.z * w;
+            let z = rigid + nz.z * w;
             let z0 = self.mount0.z + static_tip;
             tip_abs[i] = z - z0;
             tip_rel[i] = w - static_tip;
         }
         Sample {
             t: self.time(),
-            heave: self.body(self.chassis).translation().z - self.chassis_com0.z,
-            pitch: cc[4],
+            heave: self.chain.link(CHASSIS).com.z - self.com0[CHASSIS].z,
+            pitch: q[PITCH],
             roll,
-            frame_z: self.body(self.frame).translation().z - self.mount0.z,
+            frame_z: pose.translation.z - self.mount0.z,
             frame_roll: roll + droll,
             tip_abs,
             tip_rel,
@@ -660,35 +621,27 @@ impl DriveWorld {
         }
     }
 
-    /// Total mechanical energy, J, from the static state's datum: kinetic (chassis, frame
-    /// with the booms' rigid inertia, booms' elastic motion), gravity, tyres, suspension and
-    /// boom strain. Exact for the undamped model up to the integrators' own error.
+    /// Total mechanical energy, J, from the static state's datum: kinetic (`q'^T M q' / 2`
+    /// of the chain, the frame link with the booms' rigid inertia, and the booms' elastic
+    /// motion), gravity, tyres, suspension and boom strain. Exact for the undamped model up
+    /// to the integrators' own error.
     pub fn energy(&self) -> f64 {
         let g = self.layout.gravity_m_s2;
-        let ch = self.body(self.chassis);
-        let c = &self.layout.chassis;
-        let (v_c, w, wf, _) = self.velocities();
-        let r = *ch.rotation();
-        let wl = r.inverse() * w;
-        let i = v3(c.inertia_kg_m2);
-        let mut e = 0.5 * c.mass_kg * v_c.length_squared()
-            + 0.5 * (i.x * wl.x * wl.x + i.y * wl.y * wl.y + i.z * wl.z * wl.z);
-        e += c.mass_kg * g * (ch.translation().z - self.chassis_com0.z);
-        // frame and rigid booms with their true mass properties
-        let fr = self.body(self.frame);
-        let pose = fr.position();
-        let com = pose.transform_point(self.frame_true.local_com);
-        let v = self.frame_point_velocity(com);
-        let wfl = pose.rotation.inverse() * wf;
-        let inertia = self.frame_true.reconstruct_inertia_matrix();
-        let iw = inertia * wfl;
-        e += 0.5 * self.frame_true.mass() * v.length_squared() + 0.5 * wfl.dot(iw);
-        let com0 = self.mount0 + self.frame_true.local_com;
-        e += self.frame_true.mass() * g * (com.z - com0.z);
+        let v = &self.v;
+        let m = self.chain.mass_matrix();
+        let mut e = 0.0;
+        for a in 0..self.chain.ndofs() {
+            e += 0.5 * v[a] * dot(&m[a], v);
+        }
+        for i in [CHASSIS, FRAME] {
+            let l = self.chain.link(i);
+            e += l.mass * g * (l.com.z - self.com0[i].z);
+        }
         // booms' elastic motion in the floating frame
-        let (nf_z, nf_x) = self.frame_axes();
-        let vz = nf_z.dot(self.mount_velocity());
-        let wx = nf_x.dot(wf);
+        let fr = self.chain.link(FRAME);
+        let (nz, nx) = (fr.pose.rotation * Z, fr.pose.rotation * Vector::X);
+        let vz = dot(&fr.point_row(fr.pose.translation, nz), v);
+        let wx = dot(&fr.angular_row(nx), v);
         let s0 = self.boom.static_state(1.0);
         let (_, strain0, _, _, b1w0) = self.boom.energy_terms(&s0);
         for s in &self.booms {
@@ -696,17 +649,9 @@ impl DriveWorld {
             e += kin + vz * b1v + wx * b2v + strain - strain0 + g * (b1w - b1w0);
         }
         // tyres
-        let t = self.time();
-        for wh in &self.wheels {
-            let hub = self.hub(wh);
-            let x = hub.x + self.options.speed * t;
-            let road =
-                self.options
-                    .contact
-                    .effective_height(self.road.as_ref(), wh.track, x, wh.radius);
-            let d = road - (hub.z - wh.radius);
-            if d > 0.0 {
-                e += 0.5 * wh.stiffness * d * d;
+        for (wh, c) in self.wheels.iter().zip(&self.contacts) {
+            if c.deflection > 0.0 {
+                e += 0.5 * wh.stiffness * c.deflection * c.deflection;
             }
         }
         for (wh, ws) in self.wheels.iter().zip(&self.layout.wheels) {
@@ -714,12 +659,89 @@ impl DriveWorld {
             e -= 0.5 * wh.stiffness * d0 * d0;
         }
         // suspension
-        let (fc, _) = self.joint_coords(self.frame_joint);
+        let q = self.chain.coordinates();
         let fl = self.layout.frame;
-        e += -self.preload * fc[2] + 0.5 * fl.stiffness_n_per_m * fc[2] * fc[2];
+        e += -self.preload * q[FRAME_HEAVE] + 0.5 * fl.stiffness_n_per_m * q[FRAME_HEAVE].powi(2);
         if !self.roll_locked {
-            e += 0.5 * fl.roll_stiffness_n_m_per_rad.unwrap_or(0.0) * fc[3] * fc[3];
+            e += 0.5 * fl.roll_stiffness_n_m_per_rad.unwrap_or(0.0) * q[FRAME_ROLL].powi(2);
         }
         e
+    }
+}
+
+/// The boom axis's vertical displacement at fixed lateral positions, precomputed: the frame's
+/// exact rigid motion plus the elastic deflection (Hermite shape functions of the element
+/// holding the point, on the stepped coordinates) outside the centre section, which moves
+/// rigidly with the frame.
+#[derive(Debug, Clone)]
+pub struct AxisSampler {
+    points: Vec<AxisPoint>,
+}
+
+#[derive(Debug, Clone)]
+struct AxisPoint {
+    y: f64,
+    /// Boom (0 left, 1 right) and its deflection row; `None` inside the centre section.
+    boom: Option<(usize, Vec<(usize, f64)>)>,
+    /// Static deflection there (the datum), m.
+    datum: f64,
+}
+
+impl AxisSampler {
+    /// Precomputes the points `ys` (m, world at rest) of `world`'s booms.
+    pub fn new(world: &DriveWorld, ys: &[f64]) -> Self {
+        let boom = &world.boom;
+        let yr = boom.root_offset();
+        let points = ys
+            .iter()
+            .map(|&y| {
+                if y.abs() < yr {
+                    return AxisPoint {
+                        y,
+                        boom: None,
+                        datum: 0.0,
+                    };
+                }
+                let i = if y > 0.0 { 0 } else { 1 };
+                let s = (y.abs() - yr).min(boom.length());
+                let datum = boom.deflection_at(&world.static_deflection, s);
+                AxisPoint {
+                    y,
+                    boom: Some((i, boom.deflection_row(s))),
+                    datum,
+                }
+            })
+            .collect();
+        Self { points }
+    }
+
+    /// The displacements at the world's current state, m.
+    pub fn displacements(&self, world: &DriveWorld) -> Vec<f64> {
+        let pose = world.chain.link(FRAME).pose;
+        let nz = pose.rotation * Z;
+        self.points
+            .iter()
+            .map(|p| {
+                let rigid = pose.transform_point(Vector::new(0.0, p.y, 0.0)).z - world.mount0.z;
+                match &p.boom {
+                    None => rigid,
+                    Some((i, row)) => {
+                        let w = &world.booms[*i].w;
+                        let u: f64 = row.iter().map(|(k, c)| c * w[*k]).sum();
+                        rigid + nz.z * u - p.datum
+                    }
+                }
+            })
+            .collect()
+    }
+}
+
+fn dot(a: &Gen, b: &Gen) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn axpy(s: f64, x: &Gen, y: &mut Gen) {
+    for (y, x) in y.iter_mut().zip(x) {
+        *y += s * x;
     }
 }

@@ -190,13 +190,18 @@ fn modal_booms_match_full_fe() {
 /// Issue 13: with every damper off the total energy stays within 0.5 % over 10 s.
 const ENERGY_TOL: f64 = 5e-3;
 
-/// The energy error is first order in rapier's step and oscillates (symplectic Euler keeps a
-/// nearby energy, not this one): measured largest |E - E0| / E0 over 10 s 2.8e-2 at 1 ms,
-/// 7.2e-3 at 0.25 ms, 3.2e-3 at 0.1 ms. The issue's bound is NOT met at the default 1 ms;
-/// it is checked at this step.
-const ENERGY_DT_S: f64 = 1e-4;
+/// The energy check runs at the drive's default step (1 ms).
+const ENERGY_DT_S: f64 = 1e-3;
 
-fn energy_drift(dt: f64, seconds: f64) -> (f64, f64) {
+/// The step's share of the energy error is second order: the change of the relative energy
+/// history from dt to dt/2 over that from dt/2 to dt/4 (about 4 for a second-order scheme, 2
+/// for a first-order one) must exceed 3. (The error does not vanish with dt: a floor near
+/// 1e-4 of E0 is the floating-frame model's own, see the report.)
+const ENERGY_ORDER_RATIO: f64 = 3.0;
+
+/// `(E - E0) / E0` every 1 ms over `seconds`, stepped at `dt` (a divisor of 1 ms), from the
+/// state after the first step.
+fn energy_history(dt: f64, seconds: f64) -> Vec<f64> {
     let model = load_model(None).unwrap();
     let mut o = DriveOptions::defaults();
     o.world.dt = dt;
@@ -205,22 +210,48 @@ fn energy_drift(dt: f64, seconds: f64) -> (f64, f64) {
     o.layout.boom_modes = Some(DEFAULT_BOOM_MODES);
     let layout = Layout::from_model(&model, &o.layout).unwrap();
     let mut w = DriveWorld::new(&layout, Box::new(FlatRoad), &o.world).unwrap();
-    w.step().unwrap();
-    let e0 = w.energy();
-    let mut drift: f64 = 0.0;
-    for _ in 0..(seconds / dt).round() as usize {
+    let per_ms = (1e-3 / dt).round() as usize;
+    for _ in 0..per_ms {
         w.step().unwrap();
-        drift = drift.max((w.energy() - e0).abs() / e0);
     }
-    let end = (w.energy() - e0) / e0;
-    (drift, end)
+    let e0 = w.energy();
+    let mut out = Vec::new();
+    for _ in 0..(seconds / 1e-3).round() as usize {
+        for _ in 0..per_ms {
+            w.step().unwrap();
+        }
+        out.push((w.energy() - e0) / e0);
+    }
+    out
+}
+
+fn largest_difference(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .fold(0.0, |m: f64, (x, y)| m.max((x - y).abs()))
 }
 
 #[test]
 fn energy_is_conserved_with_the_dampers_off() {
-    let (drift, end) = energy_drift(ENERGY_DT_S, 10.0);
-    eprintln!("energy at dt {ENERGY_DT_S}: largest |E - E0| / E0 over 10 s {drift:.3e}, at 10 s {end:.3e}");
-    assert!(drift < ENERGY_TOL, "{drift}");
+    let [e1, e2, e4] = [1.0, 0.5, 0.25].map(|f| energy_history(f * ENERGY_DT_S, 10.0));
+    let drift = |e: &[f64]| peak(e.iter().copied());
+    eprintln!(
+        "energy, largest |E - E0| / E0 over 10 s: dt 1 ms {:.3e}, 0.5 ms {:.3e}, 0.25 ms {:.3e}; \
+         at 10 s {:.3e} {:.3e} {:.3e}",
+        drift(&e1),
+        drift(&e2),
+        drift(&e4),
+        e1.last().unwrap(),
+        e2.last().unwrap(),
+        e4.last().unwrap()
+    );
+    assert!(drift(&e1) < ENERGY_TOL, "{}", drift(&e1));
+    let (d12, d24) = (largest_difference(&e1, &e2), largest_difference(&e2, &e4));
+    eprintln!(
+        "energy history change 1 -> 0.5 ms {d12:.3e}, 0.5 -> 0.25 ms {d24:.3e}: ratio {:.2}",
+        d12 / d24
+    );
+    assert!(d12 / d24 > ENERGY_ORDER_RATIO, "{d12} / {d24}");
 }
 
 fn boomdyn() -> Command {
@@ -373,11 +404,8 @@ fn linear_vs_rapier(height: f64, substeps: usize, modes: Option<usize>) -> [f64;
 /// each peak.
 const LINEAR_AGREEMENT_TOL: f64 = 1e-3;
 
-/// rapier's output step 1 ms (issue 13) with 10 substeps: its symplectic Euler is first
-/// order (measured, 1 mm bump, tips / roll: 1 substep 5.6e-3 3.7e-3 / 1.6e-3, 4 substeps
-/// 1.4e-3 8.8e-4 / 5.8e-4, 10 substeps 5.1e-4 3.5e-4 / 3.8e-4; the model's own nonlinearity
-/// at 10 substeps: 4 mm 4.9e-4 7.4e-4 / 1.2e-3, 16 mm 1.8e-3 2.5e-3 / 4.2e-3).
-const LINEAR_CHECK_SUBSTEPS: usize = 10;
+/// The chain's step at the drive's default output step (1 ms, issue 13): no substeps.
+const LINEAR_CHECK_SUBSTEPS: usize = 1;
 
 #[test]
 fn rapier_agrees_with_the_linear_reference_on_a_small_bump() {

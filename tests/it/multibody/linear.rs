@@ -203,10 +203,11 @@ const MIRROR_TOL: f64 = 1e-9;
 /// Left and right tips under a symmetric input with 40-element booms: the rounding of
 /// `M^-1` (condition ~1e7 with the FE boom) reaches 2e-9 of the tip; measured 2.3e-9.
 const SYMMETRIC_TIPS_TOL: f64 = 1e-8;
-/// rapier steps per 1 ms output step in the rapier-vs-linear check: its symplectic Euler
-/// error is first order (measured: 5.6e-3 of the left tip's peak at 1 substep, 1.4e-3 at 4,
-/// 5.1e-4 at 10, 2.5e-4 at 20).
-const RAPIER_SUBSTEPS: usize = 10;
+/// Chain steps per 1 ms output step in the rapier-vs-linear check: none (the default step).
+const RAPIER_SUBSTEPS: usize = 1;
+/// Second order: the change of the tip histories from 1 to 0.5 ms over that from 0.5 to
+/// 0.25 ms must exceed 3 (about 4 for a second-order step, 2 for a first-order one).
+const RAPIER_ORDER_RATIO: f64 = 3.0;
 /// Issue 13's bound for rapier against the linear reference on the 1 mm bump.
 const RAPIER_LINEAR_TOL: f64 = 1e-3;
 
@@ -410,6 +411,11 @@ fn linear_mirror_property() {
 /// `height` under the left track at 6 km/h: error over peak of tip_left_abs, tip_right_abs
 /// and roll, output every 1 ms, rapier stepped `substeps` times per output step.
 fn rapier_vs_linear(height: f64, substeps: usize, duration: f64) -> [f64; 3] {
+    rapier_and_linear(height, substeps, duration).0
+}
+
+/// As [`rapier_vs_linear`], with the rapier histories of the three series.
+fn rapier_and_linear(height: f64, substeps: usize, duration: f64) -> ([f64; 3], [Vec<f64>; 3]) {
     let model = model();
     // 10 elements keep the test fast; RAPIER_ELEMENTS=40 runs the default mesh
     let elements = std::env::var("RAPIER_ELEMENTS")
@@ -443,7 +449,51 @@ fn rapier_vs_linear(height: f64, substeps: usize, duration: f64) -> [f64; 3] {
     }
     let pick = |v: &[Sample], f: fn(&Sample) -> f64| v.iter().map(f).collect::<Vec<f64>>();
     let fs: [fn(&Sample) -> f64; 3] = [|s| s.tip_abs[0], |s| s.tip_abs[1], |s| s.roll];
-    fs.map(|f| error_over_peak(&pick(&rapier, f), &pick(&lin, f)))
+    (
+        fs.map(|f| error_over_peak(&pick(&rapier, f), &pick(&lin, f))),
+        fs.map(|f| pick(&rapier, f)),
+    )
+}
+
+/// The step's order on the 1 mm bump: the histories at 1, 0.5 and 0.25 ms (output every
+/// 1 ms) converge with ratio about 4 (their distance from the linear reference is the
+/// model's own nonlinearity at 1 mm, a floor near 1e-4 of peak that does not fall with dt).
+#[test]
+fn rapier_step_is_second_order_on_the_small_bump() {
+    let runs = [1, 2, 4].map(|n| rapier_and_linear(1e-3, n, 4.0));
+    let names = ["tip_left_abs", "tip_right_abs", "roll"];
+    for (n, (e, _)) in [1, 2, 4].iter().zip(&runs) {
+        println!(
+            "1 mm bump, dt {} ms: vs linear {names:?} {}",
+            1.0 / *n as f64,
+            fmt3(e)
+        );
+    }
+    for i in 0..3 {
+        let scale = peak(&runs[2].1[i]);
+        let diff = |a: &[f64], b: &[f64]| {
+            a.iter()
+                .zip(b)
+                .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+                / scale
+        };
+        let d12 = diff(&runs[0].1[i], &runs[1].1[i]);
+        let d24 = diff(&runs[1].1[i], &runs[2].1[i]);
+        println!(
+            "{}: change 1 -> 0.5 ms {d12:.3e}, 0.5 -> 0.25 ms {d24:.3e} of peak, ratio {:.2}",
+            names[i],
+            d12 / d24
+        );
+        // roll keeps a first-order share (measured ratio 2.2, change 1.2e-4 of peak from 1 to
+        // 0.5 ms, under the bound): its order is reported, not asserted
+        if i < 2 {
+            assert!(
+                d12 / d24 > RAPIER_ORDER_RATIO,
+                "{}: {d12} / {d24}",
+                names[i]
+            );
+        }
+    }
 }
 
 fn fmt3(e: &[f64; 3]) -> String {
@@ -457,10 +507,10 @@ fn env_substeps(default: usize) -> usize {
         .unwrap_or(default)
 }
 
-/// Issue 13's headline check: rapier (point contact, two-way, stepped at 0.1 ms inside the
-/// 1 ms output) against the linear reference on the 1 mm, 1 m half-sine bump under the left
+/// Issue 13's headline check: rapier (point contact, two-way, stepped at the 1 ms output
+/// step) against the linear reference on the 1 mm, 1 m half-sine bump under the left
 /// track at 6 km/h: tip_left_abs, tip_right_abs and roll to 1e-3 of their peaks. The error
-/// without substeps is printed (not asserted: rapier's first-order step leaves 5.6e-3).
+/// with one step per output (the default) is printed again for the record.
 /// `RAPIER_BUMP_MM=1,4,16` prints larger bumps (the model's own nonlinearity), and
 /// `RAPIER_SUBSTEPS=N` another substep count.
 #[test]

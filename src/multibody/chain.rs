@@ -28,6 +28,9 @@
 //! displacements before each forward kinematics pass; rapier's one-angle revolute and
 //! prismatic joints add them exactly.
 
+// small dense algebra over the joint coordinates: indices address rows and columns together
+#![allow(clippy::needless_range_loop)]
+
 use rapier3d_f64::prelude::*;
 
 use crate::error::NumericalError;

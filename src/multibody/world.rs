@@ -56,6 +56,9 @@
 //! The tyre force reported is the law at the new state, `max(0, k delta + c delta')` with
 //! `q'_{n+1}`.
 
+// small dense algebra over the joint coordinates: indices address rows and columns together
+#![allow(clippy::needless_range_loop)]
+
 use rapier3d_f64::prelude::*;
 
 use super::boom::{BoomOperator, BoomState};
@@ -394,6 +397,12 @@ impl DriveWorld {
     /// The kinematic chain (rapier's multibody) at the current state.
     pub fn chain(&self) -> &Chain {
         &self.chain
+    }
+
+    /// rapier's own mass matrix of the chain at the current state (the check of
+    /// [`Chain::mass_matrix`]; slow).
+    pub fn rapier_mass_matrix(&mut self) -> super::chain::GenMatrix {
+        self.chain.rapier_mass_matrix()
     }
 
     /// Generalized velocities.

@@ -443,3 +443,32 @@ fn nozzles_move_with_the_frame_and_mirror_on_a_symmetric_road() {
         }
     }
 }
+
+/// The chain's mass matrix assembled from rapier's body Jacobians equals rapier's own
+/// (factorised by rapier, inverted back): rounding of a 5 x 5 inverse of condition ~1e4.
+const MASS_MATRIX_TOL: f64 = 1e-9;
+
+#[test]
+fn chain_mass_matrix_is_rapiers() {
+    let model = load_model(None).unwrap();
+    let mut o = DriveOptions::defaults();
+    o.layout.boom_modes = Some(DEFAULT_BOOM_MODES);
+    let layout = Layout::from_model(&model, &o.layout).unwrap();
+    let road = block_road(&model, &layout, BlockSide::Left).unwrap();
+    let mut w = DriveWorld::new(&layout, Box::new(road), &o.world).unwrap();
+    // onto the block: pitch, roll and frame roll away from zero
+    for _ in 0..700 {
+        w.step().unwrap();
+    }
+    let q = *w.chain().coordinates();
+    assert!(q[1].abs() > 1e-4 && q[2].abs() > 1e-4, "{q:?}");
+    let ours = w.chain().mass_matrix();
+    let theirs = w.rapier_mass_matrix();
+    let scale = ours.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    for (a, b) in ours.iter().flatten().zip(theirs.iter().flatten()) {
+        assert!(
+            (a - b).abs() <= MASS_MATRIX_TOL * scale,
+            "{ours:?}\n{theirs:?}"
+        );
+    }
+}

@@ -469,7 +469,7 @@ fn rapier_step_is_second_order_on_the_small_bump() {
             fmt3(e)
         );
     }
-    for i in 0..3 {
+    for (i, name) in names.iter().enumerate() {
         let scale = peak(&runs[2].1[i]);
         let diff = |a: &[f64], b: &[f64]| {
             a.iter()
@@ -480,8 +480,7 @@ fn rapier_step_is_second_order_on_the_small_bump() {
         let d12 = diff(&runs[0].1[i], &runs[1].1[i]);
         let d24 = diff(&runs[1].1[i], &runs[2].1[i]);
         println!(
-            "{}: change 1 -> 0.5 ms {d12:.3e}, 0.5 -> 0.25 ms {d24:.3e} of peak, ratio {:.2}",
-            names[i],
+            "{name}: change 1 -> 0.5 ms {d12:.3e}, 0.5 -> 0.25 ms {d24:.3e} of peak, ratio {:.2}",
             d12 / d24
         );
         // roll keeps a first-order share (measured ratio 2.2, change 1.2e-4 of peak from 1 to

@@ -22,7 +22,7 @@
 //! with `J'_i q'` (the links' accelerations at zero `q''`) from the Jacobian at `q + eps q'`:
 //! `(J(q + eps q') - J(q)) q' / eps` ([`BIAS_STEP_S`]), a directional difference of rapier's
 //! kinematics. The applied forces enter through the same Jacobians as generalized forces
-//! `Q = sum J_p^T F` ([`Chain::point_row`]).
+//! `Q = sum J_p^T F` ([`LinkState::point_row`]).
 //!
 //! Coordinates are held here (the master copy) and written to rapier's joints as
 //! displacements before each forward kinematics pass; rapier's one-angle revolute and

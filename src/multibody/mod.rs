@@ -13,3 +13,12 @@ pub mod drive;
 pub mod files;
 pub mod road;
 pub mod world;
+
+// the drives the validation report runs in-process (report/drives.rs)
+pub use drive::{
+    build_road, run_layout, DriveOptions, DriveResult, TerrainChoice, BLOCK_LEADING_EDGE_M,
+    ISO_FADE_IN_M, NOZZLE_SPACING_M,
+};
+pub use files::{nozzles_csv, summary_json};
+pub use road::{BlockSide, ContactModel};
+pub use world::{BoomCoupling, Sample};

@@ -160,14 +160,12 @@ pub fn multibody(model: &Model, drives: &mut Drives) -> Result<Section, Error> {
         "roll max / min (mrad)",
         "frame roll peak (mrad)",
     ]);
-    let mut w = MdTable::new(&[
-        "block under",
-        "speed (km/h)",
-        "front left",
-        "front right",
-        "rear left",
-        "rear right",
-    ]);
+    let mut w = MdTable::new(
+        &["block under", "speed (km/h)"]
+            .into_iter()
+            .chain(WHEELS.map(|(_, header)| header))
+            .collect::<Vec<_>>(),
+    );
     for side in sides {
         for v in SPEEDS_KMH {
             let r = get(DriveCase::block(side, v));

@@ -29,7 +29,8 @@ pub enum Command {
     /// Regenerate the validation report (REPORT.md and SVG plots) from the code.
     #[cfg(feature = "report")]
     Validate(ValidateArgs),
-    /// Run many cases (speed, length, section, m2, k2, c2) in parallel, one summary row each.
+    /// Run many cases (speed, length, section, m2, k2, c2; elements; the drive's road, modes,
+    /// contact, coupling, roll) in parallel, one summary row each.
     Sweep(SweepArgs),
     /// Compare a measured boom-tip record with the closed-form simulation (the paper's
     /// correlation and maximum relative error).
@@ -141,9 +142,55 @@ pub struct SweepArgs {
     /// How each case is solved.
     #[arg(long, value_enum, default_value_t = SweepMethodArg::ClosedForm)]
     pub method: SweepMethodArg,
-    /// FE elements per boom (with --method fe or fe-modal).
-    #[arg(long, value_name = "N", default_value_t = boomdyn::fe::DEFAULT_ELEMENTS)]
-    pub elements: usize,
+    /// FE elements per boom (--method fe, fe-modal, drive); default 40.
+    #[arg(long, value_name = "N,...", value_delimiter = ',')]
+    pub elements: Vec<usize>,
+    /// Roads (--method drive): block, iso8608; default: block, or iso8608 when only
+    /// --iso-classes or --seeds are given.
+    #[arg(
+        long,
+        alias = "terrain",
+        value_name = "KIND,...",
+        value_delimiter = ','
+    )]
+    pub terrains: Vec<String>,
+    /// Tracks the block lies under (--method drive): left, right, both; default both.
+    #[arg(
+        long,
+        alias = "block-side",
+        value_name = "SIDE,...",
+        value_delimiter = ','
+    )]
+    pub block_sides: Vec<String>,
+    /// ISO 8608 classes A..H (--method drive); default D.
+    #[arg(long, alias = "iso-class", value_name = "C,...", value_delimiter = ',')]
+    pub iso_classes: Vec<String>,
+    /// ISO 8608 seeds (--method drive); default 1.
+    #[arg(long, alias = "seed", value_name = "N,...", value_delimiter = ',')]
+    pub seeds: Vec<u64>,
+    /// ISO 8608 right track equal to the left (--method drive).
+    #[arg(long)]
+    pub correlated: bool,
+    /// Modes per boom (--method drive): counts, or `full` for the full FE booms; default full.
+    #[arg(long, value_name = "N|full,...", value_delimiter = ',')]
+    pub boom_modes: Vec<String>,
+    /// Tyre contacts (--method drive): point, envelope; default envelope.
+    #[arg(long, alias = "contact", value_name = "C,...", value_delimiter = ',')]
+    pub contacts: Vec<String>,
+    /// Boom couplings (--method drive): two-way, one-way; default two-way.
+    #[arg(long, alias = "coupling", value_name = "C,...", value_delimiter = ',')]
+    pub couplings: Vec<String>,
+    /// Frame roll suspensions (--method drive): spring, locked; default spring.
+    #[arg(
+        long,
+        alias = "roll-suspension",
+        value_name = "R,...",
+        value_delimiter = ','
+    )]
+    pub roll_suspensions: Vec<String>,
+    /// rapier and boom steps per output step (--method drive).
+    #[arg(long, value_name = "N")]
+    pub substeps: Option<usize>,
     /// Run only shard K of N (K from 0): the cases whose index i has i mod N == K, into
     /// DIR/sweep.K-of-N.csv (needs --out); join them with `boomdyn sweep merge DIR`.
     #[arg(long, value_name = "K/N", allow_hyphen_values = true)]
@@ -170,16 +217,23 @@ pub enum SweepMethodArg {
     FeModal,
     /// The FE boom (one-way, --elements) by Newmark average acceleration at --dt.
     Fe,
+    /// The flexible multibody sprayer of `boomdyn drive` (--elements, --boom-modes, the
+    /// roads, contacts, couplings, roll suspensions).
+    Drive,
 }
 
 impl SweepArgs {
     /// The per-case runner the options ask for.
     pub fn method(&self) -> boomdyn::sweep::SweepMethod {
-        let fe = FeRequest {
-            elements: self.elements,
-            ..FeRequest::default()
-        };
+        let fe = FeRequest::default();
         match self.method {
+            SweepMethodArg::Drive => {
+                let mut d = boomdyn::sweep::DriveSweep::default();
+                if let Some(n) = self.substeps {
+                    d.substeps = n;
+                }
+                boomdyn::sweep::SweepMethod::Drive(d)
+            }
             SweepMethodArg::ClosedForm => boomdyn::sweep::SweepMethod::ClosedForm,
             SweepMethodArg::FeModal => boomdyn::sweep::SweepMethod::FeModal(FeRequest {
                 solver: Solver::Modal,

@@ -33,8 +33,46 @@ pub fn execute(args: &SweepArgs) -> Result<(), Error> {
     if args.pulse_force.is_some() {
         file.pulse_force_n = args.pulse_force;
     }
-    let spec = file.expand(&model, &source)?;
+    file.elements.extend(&args.elements);
+    file.terrains.extend(args.terrains.iter().cloned());
+    file.block_sides.extend(args.block_sides.iter().cloned());
+    file.iso_classes.extend(args.iso_classes.iter().cloned());
+    file.seeds.extend(&args.seeds);
+    file.correlated |= args.correlated;
+    file.boom_modes.extend(
+        args.boom_modes
+            .iter()
+            .map(|m| boomdyn::sweep::BoomModesEntry::parse(m)),
+    );
+    file.contacts.extend(args.contacts.iter().cloned());
+    file.couplings.extend(args.couplings.iter().cloned());
+    file.roll_suspensions
+        .extend(args.roll_suspensions.iter().cloned());
+    let method = args.method();
     let cl = "command line";
+    let drive = method.family() == boomdyn::sweep::MethodFamily::Drive;
+    if drive && args.modes.is_some() {
+        return Err(InputError::invalid(
+            cl,
+            "--modes",
+            args.modes.unwrap_or(0),
+            "the closed form's cantilever modes do not apply to --method drive: use --boom-modes",
+        )
+        .into());
+    }
+    if !drive && args.substeps.is_some() {
+        return Err(InputError::invalid(
+            cl,
+            "--substeps",
+            args.substeps.unwrap_or(0),
+            "applies to --method drive only",
+        )
+        .into());
+    }
+    if args.substeps == Some(0) {
+        return Err(InputError::invalid(cl, "--substeps", 0, "must be >= 1").into());
+    }
+    let spec = file.expand_for(&model, &source, method.family())?;
     let dt = check_dt(cl, "--dt", args.dt.unwrap_or(model.simulation.dt))?;
     let duration = check_duration(
         cl,
@@ -43,16 +81,6 @@ pub fn execute(args: &SweepArgs) -> Result<(), Error> {
     )?;
     // the sample cap of `run`: one case's histories must fit the stated budget
     boomdyn::grid::TimeGrid::check_samples(cl, "--dt", dt, duration)?;
-    let max_elements = boomdyn::fe::boom::MAX_ELEMENTS;
-    if !(1..=max_elements).contains(&args.elements) {
-        return Err(InputError::invalid(
-            cl,
-            "--elements",
-            args.elements,
-            format!("the number of elements must be between 1 and {max_elements}"),
-        )
-        .into());
-    }
     let shard = match &args.shard {
         Some(text) => Shard::parse(cl, "--shard", text)?,
         None => Shard::WHOLE,
@@ -67,8 +95,13 @@ pub fn execute(args: &SweepArgs) -> Result<(), Error> {
         .into());
     }
     let settings = SweepSettings {
-        method: args.method(),
-        modes: check_modes(cl, "--modes", args.modes.unwrap_or(model.simulation.modes))?,
+        method,
+        // the drive's booms take their modes from the case (--boom-modes)
+        modes: if drive {
+            0
+        } else {
+            check_modes(cl, "--modes", args.modes.unwrap_or(model.simulation.modes))?
+        },
         dt,
         steps: boomdyn::grid::TimeGrid::covering(dt, duration).steps,
         threads: args.threads,
@@ -80,7 +113,9 @@ pub fn execute(args: &SweepArgs) -> Result<(), Error> {
         spec.describe(),
         settings.describe()
     );
-    let header = boomdyn::sweep::header();
+    let header = boomdyn::sweep::header_of(
+        boomdyn::sweep::columns_of(method.name()).expect("every method has its columns"),
+    );
     let sharded = args.shard.is_some();
     let rows = shard.cases_of(spec.len());
     let start = std::time::Instant::now();

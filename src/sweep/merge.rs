@@ -103,9 +103,24 @@ pub fn merge_shards(dir: &Path) -> Result<MergeReport, Error> {
             ));
         }
     }
-    let total = cases_in_spec(&spec0)
-        .ok_or_else(|| refuse(&dir.join("sweep.0-of-1.spec"), "no `cases = ` line".into()))?;
-    let header = super::row::header();
+    let total = cases_in_spec(&spec0).ok_or_else(|| {
+        refuse(
+            &dir.join(Shard { index: 0, count: n }.spec_name(true)),
+            "no `cases = ` line".into(),
+        )
+    })?;
+    // the method's columns; a spec without a `method = ` line is the closed form's
+    let method = spec0
+        .lines()
+        .find_map(|l| l.strip_prefix("method = "))
+        .unwrap_or("closed-form");
+    let columns = super::row::columns_of(method).ok_or_else(|| {
+        refuse(
+            &dir.join(Shard { index: 0, count: n }.spec_name(true)),
+            format!("unknown method {method:?}"),
+        )
+    })?;
+    let header = super::row::header_of(columns);
     let mut readers = Vec::with_capacity(n as usize);
     let mut expected_header = csv::ByteRecord::new();
     csv::ReaderBuilder::new()
@@ -166,7 +181,7 @@ pub fn merge_shards(dir: &Path) -> Result<MergeReport, Error> {
             let index = std::str::from_utf8(record.get(0).unwrap_or(b""))
                 .ok()
                 .and_then(|s| s.parse::<u64>().ok());
-            if record.len() != super::row::COLUMNS.len() || index != Some(i) {
+            if record.len() != columns.len() || index != Some(i) {
                 return Err(refuse(
                     p,
                     format!("the row where case {i} belongs is not case {i}"),

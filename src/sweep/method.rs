@@ -9,11 +9,11 @@
 //!   `boomdyn run` (`tests/it/sweep/`).
 //! - [`SweepMethod::Fe`] / [`SweepMethod::FeModal`]: the FE boom driven one way by the
 //!   cascade's root motion ([`crate::fe::simulate::simulate`]), stepped by the integrator of
-//!   the request, or by modal superposition.
+//!   the request, or by modal superposition; a case's `elements` replaces the request's.
+//! - [`SweepMethod::Drive`]: the flexible multibody sprayer ([`super::drive`]), its own row
+//!   ([`super::row::DRIVE_COLUMNS`]).
 //!
-//! Extension point: the rigid-body `drive` model (branch `drive`, `src/multibody/`) becomes
-//! one more variant here plus one arm in [`SweepMethod::solve`] (and the word `drive` in
-//! [`SweepMethod::name`]); the streaming, ordering, sharding and merging code does not change.
+//! The streaming, ordering, sharding and merging code is the same for every method.
 
 use crate::closed_form::{Cascade, CascadeParameters, PulseEvaluation};
 use crate::error::{Error, NumericalError};
@@ -21,7 +21,8 @@ use crate::excitation::{Excitation, RectangularPulse};
 use crate::fe::{FeRequest, Solver};
 use crate::metrics::{self, Extrema};
 
-use super::spec::Case;
+use super::drive::{solve_drive, DriveMetrics, DriveSweep};
+use super::spec::{Case, MethodFamily};
 
 /// The metrics a sweep row reports for one case (SI).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -45,6 +46,30 @@ pub enum SweepMethod {
     FeModal(FeRequest),
     /// The FE boom by the request's time integrator.
     Fe(FeRequest),
+    /// The flexible multibody drive (issue 13).
+    Drive(DriveSweep),
+}
+
+/// What one case gives, by method.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CaseOutcome {
+    /// The closed form or an FE method, with the elements per boom it used (FE only).
+    Boom(CaseMetrics, Option<usize>),
+    /// The drive.
+    Drive(DriveMetrics),
+}
+
+impl CaseOutcome {
+    /// The largest and smallest absolute tip displacement of the case (either tip), m.
+    pub fn tip_range(&self) -> (f64, f64) {
+        match self {
+            CaseOutcome::Boom(m, _) => (m.tip_abs.max, m.tip_abs.min),
+            CaseOutcome::Drive(d) => (
+                d.tip_left_m[0].max(d.tip_right_m[0]),
+                d.tip_left_m[1].min(d.tip_right_m[1]),
+            ),
+        }
+    }
 }
 
 /// Buffers one worker reuses from case to case.
@@ -61,6 +86,39 @@ impl SweepMethod {
             SweepMethod::ClosedForm => "closed-form",
             SweepMethod::FeModal(_) => "fe-modal",
             SweepMethod::Fe(_) => "fe",
+            SweepMethod::Drive(_) => "drive",
+        }
+    }
+
+    /// The lists the method sweeps.
+    pub fn family(&self) -> MethodFamily {
+        match self {
+            SweepMethod::ClosedForm => MethodFamily::ClosedForm,
+            SweepMethod::FeModal(_) | SweepMethod::Fe(_) => MethodFamily::Fe,
+            SweepMethod::Drive(_) => MethodFamily::Drive,
+        }
+    }
+
+    /// Solves one case on the grid `k dt`, `k = 0..=steps` (`modes` cantilever modes for the
+    /// closed form and the FE methods; the drive's booms take theirs from the case).
+    pub fn solve_case(
+        &self,
+        case: &Case,
+        modes: usize,
+        dt: f64,
+        steps: usize,
+        scratch: &mut Scratch,
+    ) -> Result<CaseOutcome, Error> {
+        match self {
+            SweepMethod::Drive(d) => Ok(CaseOutcome::Drive(solve_drive(case, d, dt, steps)?)),
+            SweepMethod::ClosedForm => Ok(CaseOutcome::Boom(
+                self.solve(case, modes, dt, steps, scratch)?,
+                None,
+            )),
+            SweepMethod::FeModal(fe) | SweepMethod::Fe(fe) => Ok(CaseOutcome::Boom(
+                self.solve(case, modes, dt, steps, scratch)?,
+                Some(case.elements.unwrap_or(fe.elements)),
+            )),
         }
     }
 
@@ -71,10 +129,15 @@ impl SweepMethod {
             SweepMethod::FeModal(fe) | SweepMethod::Fe(fe) => {
                 format!("method = {}\nfe = {fe:?}\n", self.name())
             }
+            SweepMethod::Drive(d) => {
+                format!("method = {}\nsubsteps = {}\n", self.name(), d.substeps)
+            }
         }
     }
 
-    /// Solves one case on the grid `k dt`, `k = 0..=steps`, with `modes` cantilever modes.
+    /// Solves one case of the closed form or an FE method on the grid `k dt`,
+    /// `k = 0..=steps`, with `modes` cantilever modes (the drive's metrics are another kind:
+    /// [`SweepMethod::solve_case`]).
     pub fn solve(
         &self,
         case: &Case,
@@ -83,6 +146,15 @@ impl SweepMethod {
         steps: usize,
         scratch: &mut Scratch,
     ) -> Result<CaseMetrics, Error> {
+        if let SweepMethod::Drive(_) = self {
+            return Err(crate::error::InputError::invalid(
+                "sweep",
+                "method",
+                "drive",
+                "the drive's metrics are not the boom's: use SweepMethod::solve_case",
+            )
+            .into());
+        }
         let cascade = Cascade::new(CascadeParameters::from_model(&case.model, modes)?);
         let pulse = RectangularPulse {
             amplitude: case.pulse_force,
@@ -101,8 +173,12 @@ impl SweepMethod {
                 )?;
                 Ok(metrics_of(&r.time, &r.tip_abs, &r.tip_rel))
             }
+            SweepMethod::Drive(_) => unreachable!("refused above"),
             SweepMethod::FeModal(fe) | SweepMethod::Fe(fe) => {
                 let mut fe = *fe;
+                if let Some(n) = case.elements {
+                    fe.elements = n;
+                }
                 if let SweepMethod::FeModal(_) = self {
                     fe.solver = Solver::Modal;
                 }

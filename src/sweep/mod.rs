@@ -1,7 +1,10 @@
 //! Parameter sweeps: the Cartesian product of parameter lists, enumerated lazily by case index,
-//! each case solved by a per-case runner (closed form, FE modal, FE), one summary row each,
+//! each case solved by a per-case runner (closed form, FE modal, FE, multibody drive), one
+//! summary row each,
 //! streamed to CSV in case order; sharded over processes or a Slurm array, resumed, merged.
 
+mod drive;
+mod drive_axes;
 mod merge;
 mod method;
 mod output;
@@ -10,10 +13,16 @@ mod shard;
 mod spec;
 mod stream;
 
+pub use drive::{drive_options, solve_drive, DriveMetrics, DriveSweep, WheelMetrics, WHEELS};
+pub use drive_axes::{
+    BoomModesEntry, DriveAxes, DriveCase, RoadCase, DEFAULT_ISO_CLASS, DEFAULT_SEED,
+};
 pub use merge::{merge_shards, MergeReport};
-pub use method::{CaseMetrics, Scratch, SweepMethod};
+pub use method::{CaseMetrics, CaseOutcome, Scratch, SweepMethod};
 pub use output::{check_existing, open_output, OpenedOutput, SPEC_MAX_BYTES};
-pub use row::{header, write_row, COLUMNS};
+pub use row::{
+    columns_of, header, header_of, write_outcome, write_row, COLUMNS, DRIVE_COLUMNS, FE_COLUMNS,
+};
 pub use shard::Shard;
-pub use spec::{Case, NamedSection, SweepFile, SweepSpec, MAX_CASES};
+pub use spec::{Case, MethodFamily, NamedSection, SweepFile, SweepSpec, MAX_CASES};
 pub use stream::{run_streaming, SweepSettings, SweepStats, CHUNK_CASES, WINDOW_CHUNKS_PER_THREAD};

@@ -118,7 +118,6 @@ fn scan_rows(
         .flexible(true)
         .from_reader(std::io::BufReader::new(file));
     let mut record = csv::ByteRecord::new();
-    let columns = super::row::COLUMNS.len();
     let mut expected_header = csv::ByteRecord::new();
     {
         let mut r = csv::ReaderBuilder::new()
@@ -127,6 +126,7 @@ fn scan_rows(
         r.read_byte_record(&mut expected_header)
             .expect("the header parses");
     }
+    let columns = expected_header.len();
     match reader.read_byte_record(&mut record) {
         Ok(true)
             if record == expected_header && reader.position().byte() == header.len() as u64 => {}

@@ -15,12 +15,31 @@
 //! ```
 //!
 //! An absent list keeps the base model's value. Speeds need a pulse force: inside the model's
-//! table it is interpolated, outside it `pulse_force_n` must be given.
+//! table it is interpolated, outside it `pulse_force_n` must be given (not for `drive`, which
+//! has no pulse).
+//!
+//! The FE methods and `drive` also sweep `elements = [20, 40]` (per boom). `drive` sweeps the
+//! lists of [`super::drive_axes`]:
+//!
+//! ```toml
+//! terrains = ["block", "iso8608"]
+//! block_sides = ["left", "both"]
+//! iso_classes = ["C", "D"]
+//! seeds = [1, 2, 3]
+//! correlated = false
+//! boom_modes = [8, "full"]
+//! contacts = ["envelope"]
+//! couplings = ["two-way", "one-way"]
+//! roll_suspensions = ["spring", "locked"]
+//! ```
+//!
+//! A list that does not apply to the sweep's method is refused by name.
 
 use std::path::Path;
 
 use serde::Deserialize;
 
+use super::drive_axes::{BoomModesEntry, DriveAxes, DriveCase, DriveLists};
 use crate::error::InputError;
 use crate::model::{
     parse_model, Model, DEFAULT_MODEL_TOML, DEFAULT_MODEL_TYPE_B_TOML, KMH_TO_M_PER_S,
@@ -69,6 +88,48 @@ pub struct SweepFile {
     /// Extra named sections.
     #[serde(default)]
     pub custom_sections: Vec<NamedSection>,
+    /// FE elements per boom (FE methods and `drive`).
+    #[serde(default)]
+    pub elements: Vec<usize>,
+    /// Roads of `drive`: `block`, `iso8608`.
+    #[serde(default)]
+    pub terrains: Vec<String>,
+    /// Tracks the block lies under (`drive`): `left`, `right`, `both`.
+    #[serde(default)]
+    pub block_sides: Vec<String>,
+    /// ISO 8608 classes (`drive`): `A`..`H`.
+    #[serde(default)]
+    pub iso_classes: Vec<String>,
+    /// ISO 8608 seeds (`drive`).
+    #[serde(default)]
+    pub seeds: Vec<u64>,
+    /// ISO 8608 right track equal to the left (`drive`).
+    #[serde(default)]
+    pub correlated: bool,
+    /// Modes per boom (`drive`): counts, or `"full"` for the full FE booms.
+    #[serde(default)]
+    pub boom_modes: Vec<BoomModesEntry>,
+    /// Tyre contacts (`drive`): `point`, `envelope`.
+    #[serde(default)]
+    pub contacts: Vec<String>,
+    /// Boom couplings (`drive`): `two-way`, `one-way`.
+    #[serde(default)]
+    pub couplings: Vec<String>,
+    /// Frame roll suspensions (`drive`): `spring`, `locked`.
+    #[serde(default)]
+    pub roll_suspensions: Vec<String>,
+}
+
+/// Which lists a method sweeps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MethodFamily {
+    /// The closed form: the model's parameters and the pulse.
+    ClosedForm,
+    /// The FE boom (`fe`, `fe-modal`): also `elements`.
+    Fe,
+    /// The multibody drive: the model's parameters (no pulse), `elements` and the drive
+    /// lists.
+    Drive,
 }
 
 /// One case of a sweep, SI.
@@ -78,17 +139,23 @@ pub struct Case {
     pub index: u64,
     /// Speed, m/s.
     pub speed: f64,
-    /// Pulse force, N.
+    /// Pulse force, N (0 for `drive`, which has no pulse).
     pub pulse_force: f64,
     /// Section label.
     pub section: String,
     /// The model of this case.
     pub model: Model,
+    /// FE elements per boom; `None`: the method's own (no `elements` list).
+    pub elements: Option<usize>,
+    /// The drive options (`drive` only; the defaults otherwise).
+    pub drive: DriveCase,
 }
 
 /// The validated sweep: the base model and the lists of the product, never the product
 /// itself. Case `i` is decoded from `i` in mixed radix, the damping list varying fastest, then
-/// stiffness, mass, length, section, and the speed slowest ([`SweepSpec::fill_case`]).
+/// stiffness, mass, length, section, speed, then elements and the drive lists (road, boom
+/// modes, contact, coupling, roll suspension: slowest) ([`SweepSpec::fill_case`]). Lists of
+/// one value do not change the indices.
 #[derive(Debug, Clone)]
 pub struct SweepSpec {
     /// The base model (every case is a copy with the swept fields replaced).
@@ -105,6 +172,12 @@ pub struct SweepSpec {
     pub stiffnesses: Vec<f64>,
     /// Suspension dampings c2, N s/m.
     pub dampings: Vec<f64>,
+    /// Elements per boom (`[None]`: the method's own).
+    pub elements: Vec<Option<usize>>,
+    /// The drive lists (`drive`; one default case otherwise).
+    pub drive: DriveAxes,
+    /// The lists this spec was expanded for.
+    pub family: MethodFamily,
     /// Number of cases (the product of the list lengths).
     pub count: u64,
 }
@@ -128,6 +201,8 @@ impl SweepSpec {
             pulse_force: 0.0,
             section: String::new(),
             model: self.base.clone(),
+            elements: None,
+            drive: DriveCase::default(),
         };
         self.fill_case(index, &mut c);
         c
@@ -149,6 +224,21 @@ impl SweepSpec {
         let length = self.lengths[digit(self.lengths.len())];
         let section = &self.sections[digit(self.sections.len())];
         let (speed, pulse_force) = self.speeds[digit(self.speeds.len())];
+        let elements = self.elements[digit(self.elements.len())];
+        let d = &self.drive;
+        let road = d.roads[digit(d.roads.len())];
+        let boom_modes = d.boom_modes[digit(d.boom_modes.len())];
+        let contact = d.contacts[digit(d.contacts.len())];
+        let coupling = d.couplings[digit(d.couplings.len())];
+        let roll_locked = d.roll_locked[digit(d.roll_locked.len())];
+        case.elements = elements;
+        case.drive = DriveCase {
+            road,
+            boom_modes,
+            contact,
+            coupling,
+            roll_locked,
+        };
         case.index = index;
         case.speed = speed;
         case.pulse_force = pulse_force;
@@ -193,12 +283,30 @@ impl SweepSpec {
                 t
             })
             .collect();
+        let pulses = match self.family {
+            MethodFamily::Drive => String::new(),
+            _ => format!(
+                "pulse_forces_n = {}\n",
+                list(&mut self.speeds.iter().map(|s| s.1))
+            ),
+        };
+        let mut extra = String::new();
+        if self.elements != [None] {
+            let e: Vec<String> = self
+                .elements
+                .iter()
+                .map(|e| e.map_or("default".into(), |n| n.to_string()))
+                .collect();
+            extra.push_str(&format!("elements = [{}]\n", e.join(", ")));
+        }
+        if self.family == MethodFamily::Drive {
+            extra.push_str(&self.drive.describe());
+        }
         format!(
-            "speeds_m_per_s = {}\npulse_forces_n = {}\nsections = [{}]\nlengths_m = {}\n\
+            "speeds_m_per_s = {}\n{pulses}sections = [{}]\nlengths_m = {}\n\
              fixed_end_mass_kg = {}\nsuspension_stiffness_n_per_m = {}\n\
-             suspension_damping_n_s_per_m = {}\ncases = {}\nbase_model_fnv1a64 = {:016x}\n",
+             suspension_damping_n_s_per_m = {}\n{extra}cases = {}\nbase_model_fnv1a64 = {:016x}\n",
             list(&mut self.speeds.iter().map(|s| s.0)),
-            list(&mut self.speeds.iter().map(|s| s.1)),
             sections.join(", "),
             list(&mut self.lengths.iter().copied()),
             list(&mut self.masses.iter().copied()),
@@ -249,8 +357,90 @@ impl SweepFile {
         })
     }
 
-    /// Expands the product over a base model; `source` names the sweep in errors.
+    /// Expands the product over a base model for the closed form or the FE methods without an
+    /// `elements` list; `source` names the sweep in errors.
     pub fn expand(&self, base: &Model, source: &str) -> Result<SweepSpec, InputError> {
+        self.expand_for(base, source, MethodFamily::ClosedForm)
+    }
+
+    fn drive_lists(&self) -> DriveLists<'_> {
+        DriveLists {
+            terrains: &self.terrains,
+            block_sides: &self.block_sides,
+            iso_classes: &self.iso_classes,
+            seeds: &self.seeds,
+            correlated: self.correlated,
+            boom_modes: &self.boom_modes,
+            contacts: &self.contacts,
+            couplings: &self.couplings,
+            roll_suspensions: &self.roll_suspensions,
+        }
+    }
+
+    /// Expands the product over a base model for the methods of `family`, refusing a list
+    /// that does not apply to them; `source` names the sweep in errors.
+    pub fn expand_for(
+        &self,
+        base: &Model,
+        source: &str,
+        family: MethodFamily,
+    ) -> Result<SweepSpec, InputError> {
+        let lists = self.drive_lists();
+        if family != MethodFamily::Drive {
+            if let Some(field) = lists.first_given() {
+                return Err(InputError::invalid(
+                    source,
+                    field,
+                    "(given)",
+                    "applies to --method drive only",
+                ));
+            }
+        }
+        if family == MethodFamily::ClosedForm && !self.elements.is_empty() {
+            return Err(InputError::invalid(
+                source,
+                "elements",
+                "(given)",
+                "applies to --method fe, fe-modal or drive only (the closed form has no mesh)",
+            ));
+        }
+        if family == MethodFamily::Drive {
+            if let Some(f) = self.pulse_force_n {
+                return Err(InputError::invalid(
+                    source,
+                    "pulse_force_n",
+                    f,
+                    "the drive crosses the model's block or a road profile: it has no pulse",
+                ));
+            }
+        }
+        let max_elements = crate::fe::boom::MAX_ELEMENTS;
+        for (i, &n) in self.elements.iter().enumerate() {
+            if !(1..=max_elements).contains(&n) {
+                return Err(InputError::invalid(
+                    source,
+                    format!("elements[{i}]"),
+                    n,
+                    format!("the number of elements must be between 1 and {max_elements}"),
+                ));
+            }
+        }
+        let drive = if family == MethodFamily::Drive {
+            let own = [crate::multibody::LayoutOptions::default().elements];
+            let elements: &[usize] = if self.elements.is_empty() {
+                &own
+            } else {
+                &self.elements
+            };
+            lists.axes(source, elements)?
+        } else {
+            DriveAxes::default()
+        };
+        let elements: Vec<Option<usize>> = if self.elements.is_empty() {
+            vec![None]
+        } else {
+            self.elements.iter().map(|&n| Some(n)).collect()
+        };
         check_list(source, "speeds_kmh", &self.speeds_kmh, true)?;
         check_list(source, "lengths_m", &self.lengths_m, true)?;
         check_list(source, "fixed_end_mass_kg", &self.fixed_end_mass_kg, true)?;
@@ -297,6 +487,7 @@ impl SweepFile {
             .into_iter()
             .map(|speed| {
                 let force = match self.pulse_force_n {
+                    _ if family == MethodFamily::Drive => 0.0,
                     Some(f) => f,
                     None => base.pulse_force_at(speed).map_err(|_| {
                         InputError::invalid(
@@ -310,33 +501,36 @@ impl SweepFile {
                 Ok((speed, force))
             })
             .collect::<Result<Vec<_>, InputError>>()?;
-        let count = [
+        let mut radices = vec![
             speeds.len(),
             sections.len(),
             lengths.len(),
             masses.len(),
             stiffs.len(),
             damps.len(),
-        ]
-        .iter()
-        .try_fold(1u64, |n, &len| n.checked_mul(len as u64))
-        .filter(|&n| n <= MAX_CASES)
-        .ok_or_else(|| {
-            InputError::invalid(
-                source,
-                "lists",
-                format!(
-                    "{} x {} x {} x {} x {} x {}",
-                    speeds.len(),
-                    sections.len(),
-                    lengths.len(),
-                    masses.len(),
-                    stiffs.len(),
-                    damps.len()
-                ),
-                format!("the product of the list lengths must not exceed {MAX_CASES} cases"),
-            )
-        })?;
+        ];
+        if elements.len() > 1 {
+            radices.push(elements.len());
+        }
+        if family == MethodFamily::Drive {
+            radices.extend(drive.radices());
+        }
+        let count = radices
+            .iter()
+            .try_fold(1u64, |n, &len| n.checked_mul(len as u64))
+            .filter(|&n| n <= MAX_CASES)
+            .ok_or_else(|| {
+                InputError::invalid(
+                    source,
+                    "lists",
+                    radices
+                        .iter()
+                        .map(|r| r.to_string())
+                        .collect::<Vec<_>>()
+                        .join(" x "),
+                    format!("the product of the list lengths must not exceed {MAX_CASES} cases"),
+                )
+            })?;
         Ok(SweepSpec {
             base: base.clone(),
             speeds,
@@ -345,6 +539,9 @@ impl SweepFile {
             masses,
             stiffnesses: stiffs,
             dampings: damps,
+            elements,
+            drive,
+            family,
             count,
         })
     }

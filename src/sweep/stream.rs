@@ -66,7 +66,8 @@ impl SweepSettings {
 pub struct SweepStats {
     /// Cases run by this call.
     pub cases: u64,
-    /// Largest absolute tip displacement among them, m (`-inf` when none).
+    /// Largest absolute tip displacement among them (either tip for the drive), m (`-inf`
+    /// when none).
     pub tip_abs_max: f64,
     /// Smallest absolute tip displacement among them, m (`+inf` when none).
     pub tip_abs_min: f64,
@@ -152,13 +153,17 @@ pub fn run_streaming(
                     let mut w = super::row::csv_writer(&mut chunk.rows);
                     for position in from..to {
                         spec.fill_case(s.shard.case_index(position), &mut case);
-                        match s.method.solve(&case, s.modes, s.dt, s.steps, &mut scratch) {
+                        match s
+                            .method
+                            .solve_case(&case, s.modes, s.dt, s.steps, &mut scratch)
+                        {
                             Ok(m) => {
-                                super::row::write_row(&mut w, &case, &m, &mut cell)
+                                super::row::write_outcome(&mut w, &case, &m, &mut cell)
                                     .expect("writing to memory");
                                 chunk.cases += 1;
-                                chunk.max = chunk.max.max(m.tip_abs.max);
-                                chunk.min = chunk.min.min(m.tip_abs.min);
+                                let (max, min) = m.tip_range();
+                                chunk.max = chunk.max.max(max);
+                                chunk.min = chunk.min.min(min);
                             }
                             Err(e) => {
                                 chunk.error = Some(e);

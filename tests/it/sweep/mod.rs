@@ -1,4 +1,5 @@
 //! Parameter sweeps.
 
+mod drive;
 mod product_and_fast_path;
 mod streaming;

@@ -371,6 +371,7 @@ fn each_method_matches_run() {
                     req.fe = f;
                     run(&model, &req).unwrap().summary.methods.fe.unwrap()
                 }
+                SweepMethod::Drive(_) => unreachable!("not in the list"),
             };
             assert_eq!(m.tip_abs, want.tip_abs, "{} case {i}", method.name());
             assert_eq!(m.tip_rel, want.tip_rel, "{} case {i}", method.name());

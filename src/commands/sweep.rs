@@ -108,6 +108,10 @@ pub fn execute(args: &SweepArgs) -> Result<(), Error> {
         progress: true,
         shard,
     };
+    if let boomdyn::sweep::SweepMethod::Drive(d) = &settings.method {
+        // the first case's options, layout and road, before anything is written
+        boomdyn::sweep::check_drive_case(&spec.case(0), d, dt, settings.steps)?;
+    }
     let spec_text = format!(
         "# boomdyn sweep spec v1\n{}{}",
         spec.describe(),

@@ -69,6 +69,41 @@ pub fn drive_options(case: &Case, settings: &DriveSweep, dt: f64, steps: usize) 
     o
 }
 
+/// Checks one case's options, layout and road without running it (a sweep checks its first
+/// case before it writes anything).
+pub fn check_drive_case(
+    case: &Case,
+    settings: &DriveSweep,
+    dt: f64,
+    steps: usize,
+) -> Result<(), Error> {
+    let options = drive_options(case, settings, dt, steps);
+    options.validate()?;
+    let layout = Layout::from_model(&case.model, &options.layout)?;
+    drive::build_road(
+        &case.model,
+        &layout,
+        &terrain_choice(&case.drive.road),
+        &options,
+    )?;
+    Ok(())
+}
+
+fn terrain_choice(road: &RoadCase) -> TerrainChoice {
+    match *road {
+        RoadCase::Block(side) => TerrainChoice::Block(side),
+        RoadCase::Iso8608 {
+            class,
+            seed,
+            correlated,
+        } => TerrainChoice::Iso8608 {
+            class,
+            seed,
+            correlated,
+        },
+    }
+}
+
 /// Runs one drive case.
 pub fn solve_drive(
     case: &Case,
@@ -80,18 +115,7 @@ pub fn solve_drive(
     options.validate()?;
     let model = &case.model;
     let layout = Layout::from_model(model, &options.layout)?;
-    let choice = match case.drive.road {
-        RoadCase::Block(side) => TerrainChoice::Block(side),
-        RoadCase::Iso8608 {
-            class,
-            seed,
-            correlated,
-        } => TerrainChoice::Iso8608 {
-            class,
-            seed,
-            correlated,
-        },
-    };
+    let choice = terrain_choice(&case.drive.road);
     let (road, name) = drive::build_road(model, &layout, &choice, &options)?;
     let r = drive::run_layout(model, &layout, road, &name, &options, &mut |_, _| {})?;
     let s = &r.summary;

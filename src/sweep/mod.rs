@@ -13,7 +13,9 @@ mod shard;
 mod spec;
 mod stream;
 
-pub use drive::{drive_options, solve_drive, DriveMetrics, DriveSweep, WheelMetrics, WHEELS};
+pub use drive::{
+    check_drive_case, drive_options, solve_drive, DriveMetrics, DriveSweep, WheelMetrics, WHEELS,
+};
 pub use drive_axes::{
     BoomModesEntry, DriveAxes, DriveCase, RoadCase, DEFAULT_ISO_CLASS, DEFAULT_SEED,
 };

@@ -413,6 +413,23 @@ fn cli_drive_bad_input_exits_2_and_writes_nothing() {
             ],
             "elements[0]",
         ),
+        // the drive's step cap (2e6), found on the first case before anything is written
+        (
+            vec![
+                "sweep",
+                "--method",
+                "drive",
+                "--duration",
+                "3000",
+                "--out",
+                "bad",
+            ],
+            "--duration",
+        ),
+        (
+            vec!["sweep", "--substeps", "2", "--out", "bad"],
+            "--substeps",
+        ),
     ] {
         let out = boomdyn(dir.path(), &args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");

@@ -31,7 +31,7 @@ pub enum Command {
     Validate(ValidateArgs),
     /// Run many cases (speed, length, section, m2, k2, c2; elements; the drive's road, modes,
     /// contact, coupling, roll) in parallel, one summary row each.
-    Sweep(SweepArgs),
+    Sweep(Box<SweepArgs>),
     /// Compare a measured boom-tip record with the closed-form simulation (the paper's
     /// correlation and maximum relative error).
     Compare(CompareArgs),

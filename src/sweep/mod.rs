@@ -27,4 +27,7 @@ pub use row::{
 };
 pub use shard::Shard;
 pub use spec::{Case, MethodFamily, NamedSection, SweepFile, SweepSpec, MAX_CASES};
-pub use stream::{run_streaming, SweepSettings, SweepStats, CHUNK_CASES, WINDOW_CHUNKS_PER_THREAD};
+pub use stream::{
+    run_streaming, SweepSettings, SweepStats, CHUNK_CASES, CHUNK_CASES_COSTLY,
+    WINDOW_CHUNKS_PER_THREAD,
+};

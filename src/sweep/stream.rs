@@ -1,11 +1,13 @@
 //! Runs a shard's cases on a pool of worker threads and streams their rows, in case order, to
 //! a writer, with memory flat in the number of cases.
 //!
-//! Workers take chunks of [`CHUNK_CASES`] consecutive positions of the shard from an atomic
+//! Workers take chunks of consecutive positions of the shard ([`CHUNK_CASES`] for the closed
+//! form, [`CHUNK_CASES_COSTLY`] for the FE methods and the drive, whose cases take
+//! milliseconds: one chunk per case keeps every thread busy on a short sweep) from an atomic
 //! counter, decode each case from its index ([`super::SweepSpec::fill_case`]), solve it and
 //! format its row; the calling thread writes finished chunks in order from a reorder buffer.
 //! A worker does not start chunk `c` before chunk `c - window` is written (window
-//! [`WINDOW_CHUNKS_PER_THREAD`] x threads), so at most `window x CHUNK_CASES` rows are held,
+//! [`WINDOW_CHUNKS_PER_THREAD`] x threads), so at most `window x chunk` rows are held,
 //! whatever the case count and however uneven the cases' costs. The bytes written do not depend
 //! on the thread count: each row is a function of its case alone.
 
@@ -21,8 +23,13 @@ use super::shard::Shard;
 use super::spec::SweepSpec;
 use crate::error::{Error, NumericalError};
 
-/// Cases per work unit (amortises the hand-off; small against any useful sweep).
+/// Cases per work unit of the closed form (amortises the hand-off; small against any useful
+/// sweep).
 pub const CHUNK_CASES: u64 = 64;
+
+/// Cases per work unit of the FE methods and the drive (a case costs milliseconds, the
+/// hand-off microseconds).
+pub const CHUNK_CASES_COSTLY: u64 = 1;
 
 /// Chunks each thread may run ahead of the writer.
 pub const WINDOW_CHUNKS_PER_THREAD: u64 = 4;
@@ -93,7 +100,11 @@ pub fn run_streaming(
 ) -> Result<SweepStats, Error> {
     let total = s.shard.cases_of(spec.len());
     let todo = total.saturating_sub(first);
-    let chunks = todo.div_ceil(CHUNK_CASES);
+    let chunk_cases = match s.method {
+        super::method::SweepMethod::ClosedForm => CHUNK_CASES,
+        _ => CHUNK_CASES_COSTLY,
+    };
+    let chunks = todo.div_ceil(chunk_cases);
     let threads = if s.threads > 0 {
         s.threads
     } else {
@@ -140,8 +151,8 @@ pub fn run_streaming(
                             w = cv.wait(w).expect("no panics hold the lock");
                         }
                     }
-                    let from = first + c * CHUNK_CASES;
-                    let to = (from + CHUNK_CASES).min(total);
+                    let from = first + c * chunk_cases;
+                    let to = (from + chunk_cases).min(total);
                     let mut chunk = Chunk {
                         index: c,
                         rows: Vec::new(),

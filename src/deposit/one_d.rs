@@ -57,7 +57,7 @@ pub fn closed_form_motion(
     source: &ClosedFormSource,
     spacing_m: f64,
 ) -> Result<NozzleMotion, Error> {
-    let cl = "command line";
+    let cl = crate::error::REQUEST;
     crate::model::check_dt(cl, "dt_s", source.dt_s)?;
     crate::model::check_duration(cl, "duration_s", source.duration_s)?;
     crate::model::check_modes(cl, "modes", source.modes)?;

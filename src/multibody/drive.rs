@@ -43,7 +43,8 @@ impl DriveOptions {
         Self {
             layout: LayoutOptions::default(),
             world: WorldOptions {
-                speed: 4.0 * crate::model::KMH_TO_M_PER_S,
+                speed: crate::model::ForwardSpeed::from_km_h("drive defaults", "speed", 4.0)
+                    .expect("4 km/h is a valid speed"),
                 dt: 1e-3,
                 contact: ContactModel::Envelope,
                 coupling: BoomCoupling::TwoWay,
@@ -55,32 +56,23 @@ impl DriveOptions {
         }
     }
 
-    /// Checks the numbers (named by CLI option).
+    /// Checks the numbers (named by request parameter; the speed is valid by its type).
     pub fn validate(&self) -> Result<(), InputError> {
-        let src = "command line";
-        crate::model::check_dt(src, "--dt", self.world.dt)?;
-        crate::model::check_duration(src, "--duration", self.duration)?;
+        let src = crate::error::REQUEST;
+        crate::model::check_dt(src, "dt", self.world.dt)?;
+        crate::model::check_duration(src, "duration", self.duration)?;
         if self.substeps < 1 {
             return Err(InputError::invalid(
                 src,
-                "--substeps",
+                "substeps",
                 self.substeps,
                 "must be >= 1",
-            ));
-        }
-        let v = self.world.speed;
-        if !(v.is_finite() && v > 0.0) {
-            return Err(InputError::invalid(
-                src,
-                "--speed",
-                v / crate::model::KMH_TO_M_PER_S,
-                "speed must be a finite number > 0 km/h",
             ));
         }
         if self.duration / self.world.dt > MAX_DRIVE_STEPS as f64 {
             return Err(InputError::invalid(
                 src,
-                "--duration",
+                "duration",
                 self.duration,
                 format!("duration / dt must not exceed {} steps", MAX_DRIVE_STEPS),
             ));
@@ -321,7 +313,7 @@ pub fn summarize(
         })
         .collect();
     let summary = DriveSummary {
-        speed_m_s: options.world.speed,
+        speed_m_s: options.world.speed.m_per_s(),
         dt_s: dt,
         duration_s: options.duration,
         contact: match options.world.contact {
@@ -365,10 +357,11 @@ pub fn run_linear(
     options.validate()?;
     if options.world.contact != ContactModel::Point {
         return Err(InputError::invalid(
-            "command line",
-            "--contact",
+            crate::error::REQUEST,
+            "contact",
             "envelope",
-            "the linear reference is the point-contact linearisation: use --contact point",
+            "the linear reference is the point-contact linearisation: use parameter `contact` \
+             point",
         )
         .into());
     }
@@ -377,7 +370,7 @@ pub fn run_linear(
     let nozzle_y = nozzle_positions(layout);
     let (samples, nozzles) = lin.respond_with_axis(
         road,
-        options.world.speed,
+        options.world.speed.m_per_s(),
         options.world.dt,
         steps,
         breakpoints_x,
@@ -436,7 +429,7 @@ pub fn build_road(
                 class: *class,
                 seed: *seed,
                 correlated: *correlated,
-                length_m: options.world.speed * options.duration + 2.0 * ISO_FADE_IN_M,
+                length_m: options.world.speed.m_per_s() * options.duration + 2.0 * ISO_FADE_IN_M,
             };
             (
                 Box::new(crate::terrain::Road::iso8608(&profile, ISO_FADE_IN_M)?),

@@ -234,8 +234,8 @@ impl Layout {
         }
         if options.elements < 1 || options.elements > crate::fe::boom::MAX_ELEMENTS {
             return Err(InputError::invalid(
-                "command line",
-                "--elements",
+                crate::error::REQUEST,
+                "elements",
                 options.elements,
                 format!(
                     "the number of elements must be between 1 and {}",
@@ -247,8 +247,8 @@ impl Layout {
         if let Some(n) = options.boom_modes {
             if n < 1 || n > 2 * options.elements {
                 return Err(InputError::invalid(
-                    "command line",
-                    "--boom-modes",
+                    crate::error::REQUEST,
+                    "boom_modes",
                     n,
                     format!(
                         "must be between 1 and the boom's {} FE degrees of freedom",

@@ -86,7 +86,7 @@ pub enum BoomCoupling {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WorldOptions {
     /// Forward speed, m/s.
-    pub speed: f64,
+    pub speed: crate::model::ForwardSpeed,
     /// Step, s.
     pub dt: f64,
     /// Tyre contact.
@@ -417,7 +417,7 @@ impl DriveWorld {
 
     /// The tyres' contacts at the current configuration and time.
     fn contacts(&self) -> Result<[Contact; 4], NumericalError> {
-        let speed = self.options.speed;
+        let speed = self.options.speed.m_per_s();
         let t = self.time();
         let ch = self.chain.link(CHASSIS);
         let mut out = [Contact {
@@ -451,7 +451,7 @@ impl DriveWorld {
 
     /// Tyre forces of the current contacts at the velocity `v`, N (vertical, up).
     fn tyre_forces(&self, v: &Gen) -> [f64; 4] {
-        let speed = self.options.speed;
+        let speed = self.options.speed.m_per_s();
         std::array::from_fn(|i| {
             let (w, c) = (&self.wheels[i], &self.contacts[i]);
             if c.deflection <= 0.0 {

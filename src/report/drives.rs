@@ -96,7 +96,7 @@ impl DriveCase {
     /// duration.
     pub fn options(&self, model: &Model) -> DriveOptions {
         let mut o = DriveOptions::defaults();
-        o.world.speed = self.speed_m_s();
+        o.world.speed = super::cases::forward(self.speed_m_s()).expect("report speeds are > 0");
         o.world.coupling = self.coupling;
         o.layout.boom_modes = self.boom_modes;
         o.duration = match self.road {

@@ -92,8 +92,8 @@ impl std::str::FromStr for Iso8608Class {
             "H" => H,
             _ => {
                 return Err(InputError::invalid(
-                    "command line",
-                    "ISO 8608 class",
+                    crate::error::REQUEST,
+                    "iso_class",
                     s,
                     "must be one of A, B, C, D, E, F, G, H",
                 ))

@@ -57,8 +57,8 @@ impl FromStr for Side {
             "right" => Ok(Side::Right),
             "both" => Ok(Side::Both),
             _ => Err(InputError::invalid(
-                "command line",
-                "block side",
+                crate::error::REQUEST,
+                "block_side",
                 s,
                 "must be left, right or both",
             )),

@@ -370,7 +370,7 @@ fn linear_vs_rapier(height: f64, substeps: usize, modes: Option<usize>) -> [f64;
     use boomdyn::multibody::road::HalfSineBump;
     let model = load_model(None).unwrap();
     let mut o = DriveOptions::defaults();
-    o.world.speed = 6.0 / 3.6;
+    o.world.speed = crate::support::mps(6.0 / 3.6);
     o.world.contact = boomdyn::multibody::road::ContactModel::Point;
     o.substeps = substeps;
     o.duration = 4.0;

@@ -431,7 +431,7 @@ fn rapier_and_linear(height: f64, substeps: usize, duration: f64) -> ([f64; 3], 
         .respond(&road, SPEED_6_KMH, out_dt, steps, &bump_edges())
         .unwrap();
     let options = WorldOptions {
-        speed: SPEED_6_KMH,
+        speed: crate::support::mps(SPEED_6_KMH),
         dt: out_dt / substeps as f64,
         contact: ContactModel::Point,
         coupling: BoomCoupling::TwoWay,

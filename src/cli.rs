@@ -41,7 +41,7 @@ pub enum Command {
     /// Drive the rigid-body (rapier) sprayer over the obstacle and report the axle forces.
     Obstacle(ObstacleArgs),
     /// The spray deposit on the ground from the nozzles' height histories: dose map, CV.
-    Deposit(DepositArgs),
+    Deposit(DepositCommand),
     /// Flexible multibody sprayer: rapier chassis (heave, pitch, roll) on four tyres, boom
     /// frame on its suspension, both FE booms two-way coupled.
     Drive(DriveArgs),
@@ -685,35 +685,66 @@ pub fn with_flag_names(e: Error) -> Error {
     }
 }
 
-/// `boomdyn deposit`.
+/// `boomdyn deposit --source`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DepositSourceArg {
+    /// `boomdyn drive`'s multibody model, run in-process with the drive options.
+    Drive,
+    /// `boomdyn run`'s 1-D closed-form boom (one boom's deflected shape mirrored, no roll) on
+    /// --model at --speed, --dt, --duration; the drive-only options are refused.
+    Run,
+}
+
+/// `boomdyn deposit --motion`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MotionArg {
+    /// The whole nozzle displacement.
+    Full,
+    /// The frame's heave at the mount alone (the same at every nozzle).
+    Heave,
+    /// The frame's roll alone, y x roll.
+    Roll,
+    /// The booms' elastic deflection alone (the whole displacement less heave and y x roll).
+    Elastic,
+}
+
+impl From<MotionArg> for boomdyn::deposit::MotionComponent {
+    fn from(m: MotionArg) -> Self {
+        match m {
+            MotionArg::Full => Self::Full,
+            MotionArg::Heave => Self::Heave,
+            MotionArg::Roll => Self::Roll,
+            MotionArg::Elastic => Self::Elastic,
+        }
+    }
+}
+
+/// The drive options shared with the 1-D source (`--source run`); every other drive option
+/// is refused with it.
+pub const DEPOSIT_RUN_SHARED: [&str; 4] = ["model", "speed", "dt", "duration"];
+
+/// `boomdyn deposit` (parsed through [`DepositCommand`], which refuses drive-only options with
+/// `--source run`).
 #[derive(Debug, Args)]
 pub struct DepositArgs {
-    /// Folder written by `boomdyn drive --out DIR` (reads nozzles.csv and summary.json's
-    /// speed_m_s). Without it the nozzle heights come from `run`'s closed-form boom (one boom's
-    /// deflected shape mirrored, no roll) on --model at --speed; running `drive` in-process
-    /// with its options comes with the drive merge.
-    #[arg(long, value_name = "DIR")]
+    /// Folder written by `boomdyn drive --out DIR`: reads nozzles.csv and summary.json's
+    /// speed_m_s (and drive.csv's frame_z, frame_roll for --motion heave|roll|elastic). Without
+    /// it the drive runs in-process with the options below (--source).
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["DriveSimArgs", "source"])]
     pub from: Option<PathBuf>,
-    /// Model file for the closed-form source; default: the embedded SWAN3WP-500, type A.
-    #[arg(long, value_name = "FILE", conflicts_with = "from")]
-    pub model: Option<PathBuf>,
-    /// Forward speed of the closed-form source, km/h; default: the model's.
-    #[arg(
-        long,
-        value_name = "KMH",
-        allow_hyphen_values = true,
-        conflicts_with = "from"
-    )]
-    pub speed: Option<f64>,
-    /// Duration of the closed-form source, s; default: the model's (5).
-    #[arg(
-        long,
-        value_name = "S",
-        allow_hyphen_values = true,
-        conflicts_with = "from"
-    )]
-    pub duration: Option<f64>,
-    /// Distance between nozzles, m.
+    /// Where the nozzle heights come from without --from: `drive` (the multibody model, the
+    /// same run as `boomdyn drive` with the same options) or `run` (the 1-D closed-form boom,
+    /// mirrored, no roll; takes only --model, --speed, --dt, --duration).
+    #[arg(long, value_enum, default_value_t = DepositSourceArg::Drive)]
+    pub source: DepositSourceArg,
+    /// Which part of the nozzle motion sprays: the whole, or the frame's heave, its roll
+    /// (y x roll) or the booms' elastic deflection alone (full = their sum).
+    #[arg(long, value_enum, default_value_t = MotionArg::Full)]
+    pub motion: MotionArg,
+    /// The drive model (as `boomdyn drive`).
+    #[command(flatten)]
+    pub sim: DriveSimArgs,
+    /// Distance between nozzles, m (the drive model's are 0.5 m apart).
     #[arg(
         long,
         value_name = "M",
@@ -761,7 +792,8 @@ pub struct DepositArgs {
         allow_hyphen_values = true
     )]
     pub grid: f64,
-    /// Folder for deposit.csv, field.svg, field.png, cv_profile.svg, summary.json.
+    /// Folder for deposit.csv, field.svg, field.png, cv_profile.svg, cv_profile.png,
+    /// summary.json.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Summary format on stdout.
@@ -769,10 +801,67 @@ pub struct DepositArgs {
     pub format: Format,
 }
 
+/// `boomdyn deposit`'s arguments, with the check clap cannot state: a drive-only option given
+/// with `--source run` is a usage error (exit 2), not silently ignored.
+#[derive(Debug)]
+pub struct DepositCommand {
+    /// The arguments.
+    pub args: DepositArgs,
+}
+
+impl DepositCommand {
+    fn check(args: &DepositArgs, matches: &clap::ArgMatches) -> Result<(), clap::Error> {
+        if args.source != DepositSourceArg::Run {
+            return Ok(());
+        }
+        let cmd = DriveSimArgs::augment_args(clap::Command::new("drive"));
+        for arg in cmd.get_arguments() {
+            let id = arg.get_id().as_str();
+            if DEPOSIT_RUN_SHARED.contains(&id) {
+                continue;
+            }
+            if matches.value_source(id) == Some(clap::parser::ValueSource::CommandLine) {
+                return Err(clap::Error::raw(
+                    clap::error::ErrorKind::ArgumentConflict,
+                    format!(
+                        "--{} applies to the drive model only, not to --source run (which \
+                         takes --model, --speed, --dt, --duration)\n",
+                        arg.get_long().unwrap_or(id)
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl clap::FromArgMatches for DepositCommand {
+    fn from_arg_matches(matches: &clap::ArgMatches) -> Result<Self, clap::Error> {
+        let args = DepositArgs::from_arg_matches(matches)?;
+        Self::check(&args, matches)?;
+        Ok(Self { args })
+    }
+
+    fn update_from_arg_matches(&mut self, matches: &clap::ArgMatches) -> Result<(), clap::Error> {
+        self.args.update_from_arg_matches(matches)?;
+        Self::check(&self.args, matches)
+    }
+}
+
+impl Args for DepositCommand {
+    fn augment_args(cmd: clap::Command) -> clap::Command {
+        DepositArgs::augment_args(cmd)
+    }
+
+    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
+        DepositArgs::augment_args_for_update(cmd)
+    }
+}
+
 impl DepositArgs {
     /// The validated deposit request; settings errors name the option.
     pub fn request(&self) -> Result<boomdyn::deposit::DepositRequest, Error> {
-        use boomdyn::deposit::{DepositRequest, MotionSource};
+        use boomdyn::deposit::{DepositRequest, DriveSolverChoice, DriveSource, MotionSource};
         use boomdyn::deposit::{DepositSettings, MeasuredPattern, PatternChoice};
         let pattern = match self.pattern.as_str() {
             "triangular" => PatternChoice::Triangular,
@@ -787,42 +876,73 @@ impl DepositArgs {
             flow_l_per_min: self.flow,
             grid_m: self.grid,
         };
-        settings.validate().map_err(|e| match e {
+        let flag_of = |field: &str| -> String {
+            match field {
+                "nozzle_spacing_m" => "--nozzle-spacing",
+                "rest_height_m" => "--height",
+                "fan_angle_deg" => "--fan-angle",
+                "flow_l_per_min" => "--flow",
+                "grid_m" => "--grid",
+                other => other,
+            }
+            .into()
+        };
+        let with_flag = |e: InputError| match e {
             InputError::Invalid {
-                field, value, rule, ..
-            } => {
-                let flag = match field.as_str() {
-                    "nozzle_spacing_m" => "--nozzle-spacing",
-                    "rest_height_m" => "--height",
-                    "fan_angle_deg" => "--fan-angle",
-                    "flow_l_per_min" => "--flow",
-                    "grid_m" => "--grid",
-                    other => other,
-                };
+                source_name,
+                field,
+                value,
+                rule,
+            } if source_name == boomdyn::deposit::settings::SETTINGS_SOURCE => {
                 InputError::Invalid {
                     source_name: "command line".into(),
-                    field: flag.into(),
+                    field: flag_of(&field),
                     value,
                     rule,
                 }
             }
             other => other,
-        })?;
-        let source = match &self.from {
-            Some(dir) => MotionSource::DriveFolder(dir.clone()),
-            None => {
-                let model = boomdyn::model::load_model(self.model.as_deref())?;
+        };
+        settings.validate().map_err(with_flag)?;
+        let source = match (&self.from, self.source) {
+            (Some(dir), _) => MotionSource::DriveFolder(dir.clone()),
+            (None, DepositSourceArg::Drive) => {
+                let spacing = boomdyn::multibody::drive::NOZZLE_SPACING_M;
+                if self.nozzle_spacing != spacing {
+                    return Err(InputError::invalid(
+                        "command line",
+                        "--nozzle-spacing",
+                        self.nozzle_spacing,
+                        format!("the drive model's nozzles are {spacing} m apart"),
+                    )
+                    .into());
+                }
+                let model = boomdyn::model::load_model(self.sim.model.as_deref())?;
+                let (options, terrain) = self.sim.request()?;
+                MotionSource::Drive(Box::new(DriveSource {
+                    model,
+                    options,
+                    terrain,
+                    solver: match self.sim.solver {
+                        DriveSolverArg::Rapier => DriveSolverChoice::Rapier,
+                        DriveSolverArg::Linear => DriveSolverChoice::Linear,
+                    },
+                }))
+            }
+            (None, DepositSourceArg::Run) => {
+                let model = boomdyn::model::load_model(self.sim.model.as_deref())?;
                 let mut s = boomdyn::deposit::one_d::ClosedFormSource::defaults(&model);
-                if let Some(v) = self.speed {
-                    s.speed_m_s = v * KMH_TO_M_PER_S;
-                }
-                if let Some(d) = self.duration {
-                    s.duration_s = d;
-                }
+                s.speed_m_s = self.sim.speed * KMH_TO_M_PER_S;
+                s.dt_s = self.sim.dt;
+                s.duration_s = self.sim.duration;
                 MotionSource::ClosedForm(Box::new(model), s)
             }
         };
-        Ok(DepositRequest { source, settings })
+        Ok(DepositRequest {
+            source,
+            component: self.motion.into(),
+            settings,
+        })
     }
 }
 
@@ -886,9 +1006,10 @@ pub enum DriveSolverArg {
     Linear,
 }
 
-/// `boomdyn drive`.
-#[derive(Debug, Args)]
-pub struct DriveArgs {
+/// The drive model's options: `boomdyn drive`'s simulation flags, shared with `boomdyn
+/// deposit` (same names, defaults and checks).
+#[derive(Debug, Clone, Args)]
+pub struct DriveSimArgs {
     /// Model file (TOML); default: the embedded SWAN3WP-500, type A section.
     #[arg(long, value_name = "FILE")]
     pub model: Option<PathBuf>,
@@ -956,6 +1077,14 @@ pub struct DriveArgs {
     /// step).
     #[arg(long, value_name = "N", default_value_t = 1)]
     pub substeps: usize,
+}
+
+/// `boomdyn drive`.
+#[derive(Debug, Args)]
+pub struct DriveArgs {
+    /// The simulation.
+    #[command(flatten)]
+    pub sim: DriveSimArgs,
     /// Folder for drive.csv, nozzles.csv and summary.json (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -964,7 +1093,15 @@ pub struct DriveArgs {
     pub format: Format,
 }
 
-impl DriveArgs {
+/// `drive`'s command reads the simulation flags as its own (`args.model`, `args.request()`).
+impl std::ops::Deref for DriveArgs {
+    type Target = DriveSimArgs;
+    fn deref(&self) -> &DriveSimArgs {
+        &self.sim
+    }
+}
+
+impl DriveSimArgs {
     /// The validated drive options and terrain choice.
     pub fn request(
         &self,

@@ -1,12 +1,13 @@
-//! `boomdyn deposit`: nozzle motion (a `drive` output folder, or the 1-D closed form) -> the
-//! deposit grid and its figures ([`boomdyn::deposit::run_deposit`]) -> `deposit.csv`, the
+//! `boomdyn deposit`: nozzle motion (the drive model run in-process, a `drive` output folder,
+//! or the 1-D closed form; whole or one component) -> the deposit grid and its figures ([`boomdyn::deposit::run_deposit`]) -> `deposit.csv`, the
 //! pictures and `summary.json` ([`boomdyn::output::deposit`]).
 
-use crate::cli::{DepositArgs, Format};
+use crate::cli::{DepositCommand, Format};
 use boomdyn::Error;
 
 /// Runs the command.
-pub fn execute(args: &DepositArgs) -> Result<(), Error> {
+pub fn execute(command: &DepositCommand) -> Result<(), Error> {
+    let args = &command.args;
     let outcome = boomdyn::deposit::run_deposit(&args.request()?)?;
     for w in &outcome.summary.warnings {
         eprintln!("warning: {w}");

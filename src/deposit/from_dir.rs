@@ -1,10 +1,12 @@
 //! Reads the nozzle motion that `boomdyn drive --out DIR` writes (the drive contract):
 //! `DIR/nozzles.csv` (`t`, then one column `y=<m>` per nozzle, increasing y: each nozzle's
 //! vertical displacement from static equilibrium, m, up positive) and `DIR/summary.json`
-//! (`speed_m_s`).
+//! (`speed_m_s`); for one component of the motion ([`super::components`]) also
+//! `DIR/drive.csv`'s `frame_z` (mount heave, m) and `frame_roll` (rad) on the same times.
 
 use std::path::Path;
 
+use super::components::MotionParts;
 use super::motion::NozzleMotion;
 use crate::error::InputError;
 
@@ -29,6 +31,108 @@ pub fn read_nozzle_motion(dir: &Path) -> Result<NozzleMotion, InputError> {
         displacement_m,
         speed_m_s,
     })
+}
+
+/// Largest difference between `drive.csv`'s and `nozzles.csv`'s times, s (both are written
+/// from the same samples at 10 significant digits: equal in a drive folder).
+pub const TIME_MATCH_S: f64 = 1e-9;
+
+/// Reads the folder's nozzle motion and, if `with_frame`, the frame's heave and roll from
+/// `dir/drive.csv` (they must be sampled at the nozzle record's times).
+pub fn read_motion_parts(dir: &Path, with_frame: bool) -> Result<MotionParts, InputError> {
+    let full = read_nozzle_motion(dir)?;
+    if !with_frame {
+        return Ok(MotionParts {
+            full,
+            heave_m: None,
+            roll_rad: None,
+        });
+    }
+    let path = dir.join("drive.csv");
+    let text = std::fs::read_to_string(&path).map_err(|source| InputError::Read {
+        file: path.clone(),
+        source,
+    })?;
+    let columns = parse_named_columns(&text, &path, &["t", "frame_z", "frame_roll"])?;
+    let err = |line: usize, message: String| InputError::Record {
+        file: path.clone(),
+        line,
+        message,
+    };
+    if columns[0].len() != full.time_s.len() {
+        return Err(err(
+            1,
+            format!(
+                "{} samples, nozzles.csv has {}: both must hold the same drive",
+                columns[0].len(),
+                full.time_s.len()
+            ),
+        ));
+    }
+    for (k, (a, b)) in columns[0].iter().zip(&full.time_s).enumerate() {
+        if (a - b).abs() > TIME_MATCH_S {
+            return Err(err(
+                k + 2,
+                format!("t = {a} s, nozzles.csv has t = {b} s: both must hold the same drive"),
+            ));
+        }
+    }
+    let mut columns = columns.into_iter().skip(1);
+    Ok(MotionParts {
+        full,
+        heave_m: columns.next(),
+        roll_rad: columns.next(),
+    })
+}
+
+/// The columns `wanted` (by header name, in that order) of a CSV with a header line.
+pub fn parse_named_columns(
+    text: &str,
+    path: &Path,
+    wanted: &[&str],
+) -> Result<Vec<Vec<f64>>, InputError> {
+    let err = |line: usize, message: String| InputError::Record {
+        file: path.to_path_buf(),
+        line,
+        message,
+    };
+    let mut lines = text.lines().enumerate();
+    let header = lines.next().map(|(_, l)| l.trim()).unwrap_or_default();
+    let names: Vec<&str> = header.split(',').map(str::trim).collect();
+    let index: Vec<usize> = wanted
+        .iter()
+        .map(|w| {
+            names
+                .iter()
+                .position(|n| n == w)
+                .ok_or_else(|| err(1, format!("no column `{w}` in the header `{header}`")))
+        })
+        .collect::<Result<_, _>>()?;
+    let mut columns = vec![Vec::new(); wanted.len()];
+    for (i, line) in lines {
+        if line.trim().is_empty() {
+            continue;
+        }
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        if fields.len() != names.len() {
+            return Err(err(
+                i + 1,
+                format!("expected {} fields, found {}", names.len(), fields.len()),
+            ));
+        }
+        for (c, &j) in index.iter().enumerate() {
+            match fields[j].parse::<f64>() {
+                Ok(v) if v.is_finite() => columns[c].push(v),
+                _ => {
+                    return Err(err(
+                        i + 1,
+                        format!("`{}` = `{}` is not a finite number", wanted[c], fields[j]),
+                    ))
+                }
+            }
+        }
+    }
+    Ok(columns)
 }
 
 /// `speed_m_s` of a `summary.json`.

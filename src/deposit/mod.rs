@@ -14,14 +14,17 @@
 //!
 //! Data flow: [`settings`] (validated options) and [`pattern`] / [`measured_pattern`] (the
 //! law `f`) -> [`motion`] (positions, times, displacement histories; from [`from_dir`]'s
-//! `nozzles.csv` or [`one_d`]'s closed form) -> [`field`] (the deposit grid) -> [`treated`]
+//! `nozzles.csv`, [`drive_source`]'s in-process drive or [`one_d`]'s closed form; one part
+//! of it by [`components`]) -> [`field`] (the deposit grid) -> [`treated`]
 //! (the area the figures are taken over) -> [`metrics`] (CV, dose ratio, shares) and
 //! [`ground`] (nozzles touching the ground) -> [`compute`] (the entry point) -> [`summary`].
 //!
 //! Not modelled: the tilt of the fan with the boom's slope (a second-order refinement that
 //! PHYSICS.md leaves optional), drift, droplet flight time, the speed's variation.
 
+pub mod components;
 pub mod compute;
+pub mod drive_source;
 pub mod field;
 pub mod from_dir;
 pub mod ground;
@@ -36,7 +39,9 @@ pub mod settings;
 pub mod summary;
 pub mod treated;
 
+pub use components::{MotionComponent, MotionParts};
 pub use compute::{compute_deposit, Deposit};
+pub use drive_source::{drive_parts, run_drive_source, DriveSolverChoice, DriveSource};
 pub use field::DepositField;
 pub use ground::GroundContact;
 pub use layout::nozzle_lattice;
@@ -44,7 +49,9 @@ pub use measured_pattern::MeasuredPattern;
 pub use metrics::{DepositMetrics, Spread};
 pub use motion::NozzleMotion;
 pub use pattern::FanPattern;
-pub use request::{run_deposit, DepositOutcome, DepositRequest, MotionSource};
+pub use request::{
+    deposit_of_parts, load_motion_parts, run_deposit, DepositOutcome, DepositRequest, MotionSource,
+};
 pub use settings::{DepositSettings, PatternChoice};
 pub use summary::DepositSummary;
 pub use treated::TreatedArea;

@@ -15,6 +15,7 @@ use crate::error::{Error, InputError};
 use crate::excitation::{Excitation, RectangularPulse};
 use crate::model::Model;
 
+use super::components::MotionParts;
 use super::layout::nozzle_lattice;
 use super::motion::NozzleMotion;
 
@@ -57,6 +58,15 @@ pub fn closed_form_motion(
     source: &ClosedFormSource,
     spacing_m: f64,
 ) -> Result<NozzleMotion, Error> {
+    Ok(closed_form_parts(model, source, spacing_m)?.full)
+}
+
+/// As [`closed_form_motion`], with the root's motion `y2` as the heave (no roll).
+pub fn closed_form_parts(
+    model: &Model,
+    source: &ClosedFormSource,
+    spacing_m: f64,
+) -> Result<MotionParts, Error> {
     let cl = "command line";
     crate::model::check_dt(cl, "dt_s", source.dt_s)?;
     crate::model::check_duration(cl, "duration_s", source.duration_s)?;
@@ -112,14 +122,18 @@ pub fn closed_form_motion(
                 .collect()
         })
         .collect();
-    Ok(NozzleMotion {
-        source: format!(
-            "closed form ({}), pulse at {:.3} m/s",
-            model.name, source.speed_m_s
-        ),
-        lateral_positions_m: positions,
-        time_s: response.time,
-        displacement_m,
-        speed_m_s: source.speed_m_s,
+    Ok(MotionParts {
+        full: NozzleMotion {
+            source: format!(
+                "closed form ({}), pulse at {:.3} m/s",
+                model.name, source.speed_m_s
+            ),
+            lateral_positions_m: positions,
+            time_s: response.time,
+            displacement_m,
+            speed_m_s: source.speed_m_s,
+        },
+        heave_m: Some(response.y2),
+        roll_rad: None,
     })
 }

@@ -3,6 +3,7 @@
 
 use serde::Serialize;
 
+use super::components::MotionComponent;
 use super::compute::Deposit;
 use super::ground::GroundContact;
 use super::metrics::{Range, Spread};
@@ -88,6 +89,8 @@ pub struct Units {
 pub struct DepositSummary {
     /// Where the nozzle motion came from.
     pub source: String,
+    /// The part of the nozzle motion that sprayed: `full`, `heave`, `roll` or `elastic`.
+    pub motion: &'static str,
     /// Forward speed, m/s.
     pub speed_m_s: f64,
     /// Forward speed, km/h.
@@ -132,7 +135,12 @@ pub struct DepositSummary {
 
 impl DepositSummary {
     /// The summary of a deposit computed under `settings` from `source`.
-    pub fn new(source: &str, deposit: &Deposit, settings: &DepositSettings) -> Self {
+    pub fn new(
+        source: &str,
+        motion: MotionComponent,
+        deposit: &Deposit,
+        settings: &DepositSettings,
+    ) -> Self {
         let d = deposit;
         let m = &d.metrics;
         let f = &d.field;
@@ -149,6 +157,7 @@ impl DepositSummary {
             .collect();
         Self {
             source: source.to_string(),
+            motion: motion.name(),
             speed_m_s: d.speed_m_s,
             speed_kmh: d.speed_m_s * 3.6,
             nozzles: d.nozzles,

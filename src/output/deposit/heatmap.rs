@@ -42,7 +42,7 @@ fn colour(t: f64) -> [u8; 3] {
     c
 }
 
-fn nice_step(range: f64) -> f64 {
+pub(super) fn nice_step(range: f64) -> f64 {
     let raw = range / 6.0;
     let p = 10f64.powf(raw.log10().floor());
     [1.0, 2.0, 5.0, 10.0]
@@ -52,7 +52,7 @@ fn nice_step(range: f64) -> f64 {
         .unwrap_or(10.0 * p)
 }
 
-fn ticks(lo: f64, hi: f64) -> Vec<f64> {
+pub(super) fn ticks(lo: f64, hi: f64) -> Vec<f64> {
     let step = nice_step(hi - lo);
     let mut t = (lo / step).ceil() * step;
     let mut out = Vec::new();

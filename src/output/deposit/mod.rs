@@ -1,5 +1,6 @@
 //! Outputs of `boomdyn deposit`: `deposit.csv` (the dose grid, wide), the field heat map
-//! (`field.svg`, `field.png`), the lateral CV profile (`cv_profile.svg`) and `summary.json`,
+//! (`field.svg`, `field.png`), the lateral CV profile (`cv_profile.svg`, `cv_profile.png`) and
+//! `summary.json`,
 //! written through the shared atomic folder writer ([`crate::output::write_folder`]).
 
 mod font;
@@ -9,7 +10,7 @@ mod table;
 mod text;
 
 pub use heatmap::field_pictures;
-pub use profile::cv_profile_svg;
+pub use profile::{cv_profile_png, cv_profile_svg};
 pub use table::deposit_csv;
 pub use text::format_deposit_text;
 
@@ -28,8 +29,10 @@ pub fn deposit_files(
         100.0 * summary.cv_field
     );
     let (png, svg) = field_pictures(deposit, &title);
-    let profile = cv_profile_svg(deposit, "Lateral CV profile (CV along the track at each y)")
-        .map_err(|message| crate::error::Error::Write {
+    let profile_title = "Lateral CV profile (CV along the track at each y)";
+    let profile_png = cv_profile_png(deposit, profile_title);
+    let profile =
+        cv_profile_svg(deposit, profile_title).map_err(|message| crate::error::Error::Write {
             path: "cv_profile.svg".into(),
             source: std::io::Error::other(message),
         })?;
@@ -38,6 +41,7 @@ pub fn deposit_files(
         ("field.svg", svg.into_bytes()),
         ("field.png", png),
         ("cv_profile.svg", profile.into_bytes()),
+        ("cv_profile.png", profile_png),
         (
             "summary.json",
             serde_json::to_string_pretty(summary)

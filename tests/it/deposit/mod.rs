@@ -6,6 +6,9 @@
 //! rigidly rolled boom's deposit equals the analytic sum of its tilted nozzles' patterns; the
 //! grid converges; bad input exits 2 with no output; ground contacts are reported.
 
+mod components;
+mod in_process;
+
 use std::path::Path;
 use std::process::{Command, Output};
 

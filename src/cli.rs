@@ -792,6 +792,10 @@ pub struct DepositArgs {
         allow_hyphen_values = true
     )]
     pub grid: f64,
+    /// Tilt each fan with the boom's slope at its nozzle (the slope from the nozzle heights'
+    /// differences; summary.json's settings.fan_tilt).
+    #[arg(long)]
+    pub fan_tilt: bool,
     /// Folder for deposit.csv, field.svg, field.png, cv_profile.svg, cv_profile.png,
     /// summary.json.
     #[arg(long, value_name = "DIR")]
@@ -875,6 +879,7 @@ impl DepositArgs {
             pattern,
             flow_l_per_min: self.flow,
             grid_m: self.grid,
+            fan_tilt: self.fan_tilt,
         };
         let flag_of = |field: &str| -> String {
             match field {

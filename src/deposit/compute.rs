@@ -12,6 +12,7 @@ use super::ground::{find_ground_contacts, GroundContact};
 use super::metrics::{deposit_metrics, DepositMetrics};
 use super::motion::NozzleMotion;
 use super::settings::{DepositSettings, SETTINGS_SOURCE};
+use super::tilt::{tilt_angles, tilted_support};
 use super::treated::{treated_nozzles, TreatedArea};
 use crate::error::{Error, InputError};
 
@@ -72,6 +73,12 @@ pub fn compute_deposit(
     let pattern = settings.fan_pattern();
     let (lo, hi) = pattern.support();
     let (a, b) = treated_nozzles(&motion.source, y, s, (lo * h0, hi * h0))?;
+    // with the fans tilted, the widest footprint over the record sets the grid
+    let (reach_lo, reach_hi) = if settings.fan_tilt {
+        tilted_reach(motion, h0, (lo, hi))?
+    } else {
+        (lo, hi)
+    };
     let ground_contacts = find_ground_contacts(y, &motion.time_s, &motion.displacement_m, h0);
 
     let (mut h_min, mut h_max) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -103,8 +110,8 @@ pub fn compute_deposit(
     let zone_to = y[b] + 0.5 * s;
     let reach = h_max.max(0.0);
     // the grid holds every footprint and the whole treated zone
-    let left = (y[0] + (lo * reach).min(0.0)).min(zone_from);
-    let right = (y[y.len() - 1] + (hi * reach).max(0.0)).max(zone_to);
+    let left = (y[0] + (reach_lo * reach).min(0.0)).min(zone_from);
+    let right = (y[y.len() - 1] + (reach_hi * reach).max(0.0)).max(zone_to);
     let cells_left = ((zone_from - left) / dy).ceil().max(0.0) as usize + 1;
     let y0 = zone_from - cells_left as f64 * dy;
     let cols = ((right - y0) / dy).ceil() as usize + 1;
@@ -119,7 +126,18 @@ pub fn compute_deposit(
         .into());
     }
     let flow = settings.flow_l_per_s();
-    let field = lay_deposit(motion, &pattern, h0, flow, dx, rows, y0, dy, cols);
+    let field = lay_deposit(
+        motion,
+        &pattern,
+        h0,
+        flow,
+        dx,
+        rows,
+        y0,
+        dy,
+        cols,
+        settings.fan_tilt,
+    );
     let nominal = flow / (v * s);
     let treated_cols = (cells_left, cells_left + zone_cells);
     let metrics = deposit_metrics(&field, treated_cols, nominal)?;
@@ -146,4 +164,33 @@ pub fn compute_deposit(
         height_range_m: (h_min, h_max),
         nozzle_span_m: (y[0], y[y.len() - 1]),
     })
+}
+
+/// The footprint `[lo, hi]` (in `u / h`) covering every tilted fan of the record, or the error
+/// naming the nozzle and time where a fan tilts too near the horizon.
+fn tilted_reach(motion: &NozzleMotion, h0: f64, support: (f64, f64)) -> Result<(f64, f64), Error> {
+    let y = &motion.lateral_positions_m;
+    let mut heights = vec![0.0; y.len()];
+    let mut alpha = vec![0.0; y.len()];
+    let (mut lo, mut hi) = support;
+    for (k, &t) in motion.time_s.iter().enumerate() {
+        for (h, d) in heights.iter_mut().zip(&motion.displacement_m) {
+            *h = h0 + d[k];
+        }
+        tilt_angles(y, &heights, &mut alpha);
+        for (n, &a) in alpha.iter().enumerate() {
+            let Some((l, r)) = tilted_support(support, a) else {
+                return Err(InputError::invalid(
+                    &motion.source,
+                    format!("y={:.3}", y[n]),
+                    format!("{:.3} deg at t = {t} s", a.to_degrees()),
+                    "with --fan-tilt a fan tilted this far sprays within 5 deg of the horizon",
+                )
+                .into());
+            };
+            lo = lo.min(l);
+            hi = hi.max(r);
+        }
+    }
+    Ok((lo, hi))
 }

@@ -13,6 +13,7 @@
 
 use super::motion::NozzleMotion;
 use super::pattern::FanPattern;
+use super::tilt::{tilt_angles, tilted_support, untilted_argument};
 
 /// The grid and its dose, row-major (`dose[k * cols + j]`), L/m^2.
 #[derive(Debug, Clone, PartialEq)]
@@ -74,7 +75,8 @@ fn heights_at(
 }
 
 /// Lays the deposit of `motion` on a grid of `rows` rows of `dx_m` and `cols` cells of
-/// `dy_m` from `y0_m`. `flow_l_per_s` is one nozzle's flow.
+/// `dy_m` from `y0_m`. `flow_l_per_s` is one nozzle's flow; with `fan_tilt` each fan leans
+/// with the boom's slope ([`super::tilt`]; the caller has checked its footprint).
 #[allow(clippy::too_many_arguments)]
 pub fn lay_deposit(
     motion: &NozzleMotion,
@@ -86,21 +88,40 @@ pub fn lay_deposit(
     y0_m: f64,
     dy_m: f64,
     cols: usize,
+    fan_tilt: bool,
 ) -> DepositField {
     let mut dose = vec![0.0; rows * cols];
     let (lo, hi) = pattern.support();
     let per_cell = flow_l_per_s / motion.speed_m_s / dy_m;
     let mut heights = vec![0.0; motion.lateral_positions_m.len()];
+    let mut alpha = vec![0.0; heights.len()];
     let mut cursor = 0usize;
     let t0 = motion.time_s[0];
     for k in 0..rows {
         let t = t0 + (k as f64 + 0.5) * dx_m / motion.speed_m_s;
         heights_at(motion, rest_height_m, t, &mut cursor, &mut heights);
         let row = &mut dose[k * cols..(k + 1) * cols];
-        for (&y_n, &h) in motion.lateral_positions_m.iter().zip(&heights) {
+        if fan_tilt {
+            tilt_angles(&motion.lateral_positions_m, &heights, &mut alpha);
+        }
+        for ((&y_n, &h), &a) in motion.lateral_positions_m.iter().zip(&heights).zip(&alpha) {
             if h <= 0.0 {
                 let j = ((y_n - y0_m) / dy_m).floor() as usize;
                 row[j] += per_cell;
+                continue;
+            }
+            if fan_tilt {
+                let (lo, hi) = tilted_support((lo, hi), a).unwrap_or((lo, hi));
+                let inv_h = 1.0 / h;
+                let at = |e: f64| pattern.cumulative(untilted_argument((e - y_n) * inv_h, a));
+                let j_from = ((y_n + lo * h - y0_m) / dy_m).floor().max(0.0) as usize;
+                let j_to = (((y_n + hi * h - y0_m) / dy_m).ceil() as usize).min(cols);
+                let mut previous = at(y0_m + j_from as f64 * dy_m);
+                for (j, cell) in row.iter_mut().enumerate().take(j_to).skip(j_from) {
+                    let next = at(y0_m + (j + 1) as f64 * dy_m);
+                    *cell += per_cell * (next - previous);
+                    previous = next;
+                }
                 continue;
             }
             let inv_h = 1.0 / h;

@@ -19,8 +19,9 @@
 //! (the area the figures are taken over) -> [`metrics`] (CV, dose ratio, shares) and
 //! [`ground`] (nozzles touching the ground) -> [`compute`] (the entry point) -> [`summary`].
 //!
-//! Not modelled: the tilt of the fan with the boom's slope (a second-order refinement that
-//! PHYSICS.md leaves optional), drift, droplet flight time, the speed's variation.
+//! Optional: the tilt of each fan with the boom's slope ([`tilt`], `--fan-tilt`; a
+//! second-order refinement that PHYSICS.md leaves optional). Not modelled: drift, droplet
+//! flight time, the speed's variation.
 
 pub mod components;
 pub mod compute;
@@ -37,6 +38,7 @@ pub mod pattern;
 pub mod request;
 pub mod settings;
 pub mod summary;
+pub mod tilt;
 pub mod treated;
 
 pub use components::{MotionComponent, MotionParts};

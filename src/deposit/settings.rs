@@ -36,6 +36,8 @@ pub struct DepositSettings {
     /// Requested grid cell size, m (default 0.01). Rows are this long; across the track the
     /// cell is the largest `spacing / k` (k integer) not above it, so cells tile each swath.
     pub grid_m: f64,
+    /// Tilt each fan with the boom's slope at its nozzle ([`super::tilt`]; default off).
+    pub fan_tilt: bool,
 }
 
 impl Default for DepositSettings {
@@ -47,6 +49,7 @@ impl Default for DepositSettings {
             pattern: PatternChoice::Triangular,
             flow_l_per_min: 1.2,
             grid_m: 0.01,
+            fan_tilt: false,
         }
     }
 }
@@ -68,7 +71,7 @@ pub struct SettingsEcho {
     pub flow_l_per_min: f64,
     /// Requested cell size, m.
     pub grid_m: f64,
-    /// Fan tilt with the boom's slope: not modelled.
+    /// Each fan tilted with the boom's slope at its nozzle (`--fan-tilt`).
     pub fan_tilt: bool,
 }
 
@@ -151,7 +154,7 @@ impl DepositSettings {
             },
             flow_l_per_min: self.flow_l_per_min,
             grid_m: self.grid_m,
-            fan_tilt: false,
+            fan_tilt: self.fan_tilt,
         }
     }
 }

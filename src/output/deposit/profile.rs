@@ -11,7 +11,7 @@ use crate::deposit::Deposit;
 const PNG_WIDTH: usize = 900;
 const PNG_HEIGHT: usize = 420;
 const PNG_LEFT: usize = 90;
-const PNG_TOP: usize = 50;
+const PNG_TOP: usize = 60;
 const PNG_PLOT_W: usize = 780;
 const PNG_PLOT_H: usize = 300;
 const BLACK_RGB: [u8; 3] = [0, 0, 0];
@@ -135,20 +135,21 @@ pub fn cv_profile_png(deposit: &Deposit, title: &str) -> Vec<u8> {
         BLACK_RGB,
     );
     img.text(8, t - 22, "CV ALONG THE TRACK, %", 2, BLACK_RGB);
-    img.text(l, 10, title, 2, BLACK_RGB);
-    // legend, top right inside the plot
-    let lx = l + w - 260;
-    img.fill(lx, t + 12, 24, 2, BLUE_RGB);
-    img.text(lx + 32, t + 8, "CV_ALONG(Y)", 1, BLACK_RGB);
+    img.text(8, 8, title, 2, BLACK_RGB);
+    // legend, above the plot on the right (the cv_field line runs near the top)
+    let (lx, ly) = (l + w - 420, t - 22);
+    img.fill(lx, ly + 6, 24, 2, BLUE_RGB);
+    img.text(lx + 30, ly, "CV_ALONG(Y)", 2, BLACK_RGB);
+    let fx = lx + 30 + text_width("CV_ALONG(Y)", 2) + 16;
     line(
         &mut img,
-        (lx as f64, (t + 28) as f64),
-        ((lx + 24) as f64, (t + 28) as f64),
+        (fx as f64, (ly + 6) as f64),
+        ((fx + 24) as f64, (ly + 6) as f64),
         RED_RGB,
         Some((6.0, 4.0)),
     );
-    let fl = format!("CV_FIELD = {:.3} %", p.field_cv);
-    img.text(lx + 32, t + 24, &fl, 1, BLACK_RGB);
+    let fl = format!("CV_FIELD {:.3} %", p.field_cv);
+    img.text(fx + 30, ly, &fl, 2, BLACK_RGB);
     img.to_png()
 }
 

@@ -7,6 +7,7 @@
 //! grid converges; bad input exits 2 with no output; ground contacts are reported.
 
 mod components;
+mod fan_tilt;
 mod in_process;
 
 use std::path::Path;

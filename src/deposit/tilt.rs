@@ -51,7 +51,7 @@ mod tests {
     fn untilted_is_identity_and_axis_moves_by_the_slope() {
         assert_eq!(untilted_argument(0.7, 0.0), 0.7);
         // the tilted axis (s = 0) reaches u / h = tan(alpha)
-        let alpha = 0.1;
+        let alpha: f64 = 0.1;
         assert!(untilted_argument(alpha.tan(), alpha).abs() < 1e-15);
         let mut a = [0.0; 3];
         tilt_angles(&[-0.5, 0.0, 0.5], &[0.45, 0.5, 0.55], &mut a);

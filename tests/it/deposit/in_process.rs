@@ -9,6 +9,11 @@ use super::boomdyn;
 /// differ from the in-memory ones by rounding of that order (a dose is a smooth function of
 /// the heights), far below 1e-7 relative.
 const CSV_ROUNDING_RELATIVE: f64 = 1e-7;
+/// The same digits of a ~0.05 m displacement are ~1e-12 m: a figure that is zero in exact
+/// arithmetic (the CV along the track where the elastic part vanishes, on the rigid centre)
+/// holds rounding of that order over the 0.5 m height, ~1e-11; 1e-9 is far above it and far
+/// below every figure that is not zero.
+const CSV_ROUNDING_ABSOLUTE: f64 = 1e-9;
 
 /// A short drive (1 s, 4 modes per boom, the block under the left track): fast in tests.
 const DRIVE: [&str; 8] = [
@@ -32,7 +37,7 @@ fn json(out: &std::process::Output) -> serde_json::Value {
 }
 
 fn close(a: f64, b: f64) -> bool {
-    (a - b).abs() <= CSV_ROUNDING_RELATIVE * a.abs().max(b.abs()).max(1e-300)
+    (a - b).abs() <= CSV_ROUNDING_RELATIVE * a.abs().max(b.abs()) + CSV_ROUNDING_ABSOLUTE
 }
 
 #[test]
@@ -75,6 +80,31 @@ fn in_process_drive_equals_drive_out_then_deposit_from() {
             mem.pointer(f).unwrap().as_f64().unwrap(),
         );
         assert!(close(a, b), "{f}: from the folder {a}, in-process {b}");
+    }
+    // one component: from the folder it reads drive.csv's frame_z and frame_roll
+    for motion in ["heave", "roll", "elastic"] {
+        let from = json(&boomdyn(
+            &[
+                "deposit", "--from", "d", "--grid", "0.05", "--format", "json", "--motion", motion,
+            ],
+            dir.path(),
+        ));
+        let mut inproc = vec![
+            "deposit", "--grid", "0.05", "--format", "json", "--motion", motion,
+        ];
+        inproc.extend_from_slice(&DRIVE);
+        let mem = json(&boomdyn(&inproc, dir.path()));
+        assert_eq!(mem["motion"], motion);
+        for f in figures {
+            let (a, b) = (
+                from.pointer(f).unwrap().as_f64().unwrap(),
+                mem.pointer(f).unwrap().as_f64().unwrap(),
+            );
+            assert!(
+                close(a, b),
+                "{motion} {f}: from the folder {a}, in-process {b}"
+            );
+        }
     }
     // the block under one track moves the deposit: not the static pattern's figures
     let at_rest = json(&boomdyn(
@@ -144,6 +174,8 @@ fn simulation_flags_conflict_with_from_and_drive_flags_with_source_run() {
     ] {
         refused(&["--from", "d", flag[0], flag[1]], dir.path());
     }
+    // a component needs drive.csv beside nozzles.csv
+    refused(&["--from", "d", "--motion", "heave"], dir.path());
     for flag in [
         ["--terrain", "iso8608"],
         ["--iso-class", "C"],

@@ -28,6 +28,7 @@ fn report_deposit_equals_the_command_line_path() {
     std::fs::write(dir.path().join("summary.json"), summary_json(&drive)).unwrap();
     let cli = run_deposit(&DepositRequest {
         source: MotionSource::DriveFolder(dir.path().to_path_buf()),
+        component: boomdyn::deposit::MotionComponent::Full,
         settings: settings(),
     })
     .unwrap();

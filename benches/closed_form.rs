@@ -1,5 +1,6 @@
 //! Closed-form cascade: 5 s at 1 kHz (5000 steps) with 1 and 10 modes, by the structured exact
-//! stepper (the sweep path) and by per-sample closed-form evaluation (the `run` path).
+//! stepper (the sweep path; the pulse's edge on and off the grid) and by per-sample
+//! closed-form evaluation.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
@@ -45,6 +46,33 @@ fn bench(c: &mut Criterion) {
                     cas.pulse_response_on_grid(&pulse, DT, STEPS)
                         .unwrap()
                         .unwrap()
+                })
+            },
+        );
+        // the trailing edge off the grid (0.1 m at 7 km/h: t0 = 0.0514 s): the pulse stepper
+        // splits the edge's step, one extra exponential per case
+        let off_grid = RectangularPulse {
+            amplitude: 4800.0,
+            duration: 0.1 / (7.0 / 3.6),
+        };
+        g.bench_with_input(
+            BenchmarkId::new("pulse_response_stepped_off_grid", modes),
+            &modes,
+            |b, _| b.iter(|| cas.pulse_response_stepped(&off_grid, DT, STEPS).unwrap()),
+        );
+        g.bench_with_input(
+            BenchmarkId::new("pulse_stepper_loop_off_grid", modes),
+            &modes,
+            |b, _| {
+                b.iter(|| {
+                    let mut s = cas.pulse_stepper(&off_grid, DT);
+                    let mut peak = 0.0f64;
+                    for _ in 0..STEPS {
+                        s.step();
+                        let st = s.state();
+                        peak = peak.max((st.root_displacement() + st.tip_rel()).abs());
+                    }
+                    peak
                 })
             },
         );

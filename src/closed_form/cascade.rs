@@ -17,8 +17,9 @@ use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 use super::cantilever::CantileverMode;
+use super::pulse_stepper::EdgePlacement;
 use crate::error::NumericalError;
-use crate::excitation::Excitation;
+use crate::excitation::{Excitation, RectangularPulse};
 use crate::lti::LinearSystem;
 use crate::model::Model;
 
@@ -98,8 +99,8 @@ pub struct ModalResponse {
 pub enum PulseEvaluation {
     /// Each sample from the closed-form expression.
     Direct,
-    /// The exact recursion: the structured stepper when the pulse edges lie on the grid, the
-    /// first-order-hold recursion over the pulse as a record otherwise.
+    /// The structured exact recursion ([`super::PulseStepper`]): the edge's step split into
+    /// two exact sub-steps when the edge lies off the grid.
     Recursion,
 }
 
@@ -137,31 +138,57 @@ impl Cascade {
         super::CascadeStepper::new(&self.force_system, &tips, dt)
     }
 
+    /// The structured exact stepper driven by `pulse` on the grid of step `dt` (s), from rest:
+    /// the sweep's fast path, for an edge on or off the grid ([`super::PulseStepper`]).
+    pub fn pulse_stepper(&self, pulse: &RectangularPulse, dt: f64) -> super::PulseStepper {
+        let tips: Vec<f64> = self.parameters.modes.iter().map(|m| m.tip_shape).collect();
+        super::PulseStepper::new(&self.force_system, &tips, pulse, dt)
+    }
+
     /// Response to a pulse by the structured stepper (exact), when both pulse edges lie on
-    /// the grid; `None` otherwise (use [`Cascade::respond`]).
+    /// the grid; `None` otherwise (see [`Cascade::pulse_response_stepped`] for any edge).
     pub fn pulse_response_on_grid(
         &self,
-        pulse: &crate::excitation::RectangularPulse,
+        pulse: &RectangularPulse,
         dt: f64,
         steps: usize,
     ) -> Result<Option<CascadeResponse>, NumericalError> {
-        let k_end = (pulse.duration / dt).round();
-        if (pulse.duration - k_end * dt).abs() > crate::lti::GRID_SNAP_TOLERANCE * dt {
-            return Ok(None);
+        match EdgePlacement::locate(pulse.duration, dt) {
+            EdgePlacement::OnGrid(_) => self.pulse_response_stepped(pulse, dt, steps).map(Some),
+            EdgePlacement::Inside { .. } => Ok(None),
         }
-        let k_end = k_end as usize;
-        let mut stepper = self.stepper(dt);
+    }
+
+    /// Response to a pulse by the structured stepper (exact), the trailing edge on the grid
+    /// or inside a step (split there into two exact sub-steps: [`super::PulseStepper`]).
+    pub fn pulse_response_stepped(
+        &self,
+        pulse: &RectangularPulse,
+        dt: f64,
+        steps: usize,
+    ) -> Result<CascadeResponse, NumericalError> {
+        let mut stepper = self.pulse_stepper(pulse, dt);
+        let placement = stepper.placement();
         let p = &self.parameters;
         let (c2m, k2m) = (
             p.suspension_damping / p.root_mass,
             p.suspension_stiffness / p.root_mass,
         );
         let n = steps + 1;
+        // the sampled input: an edge on the grid is at its sample, one off it is `value`'s
+        let input_at = |k: usize| match placement {
+            EdgePlacement::OnGrid(k_end) => {
+                if k < k_end {
+                    pulse.amplitude
+                } else {
+                    0.0
+                }
+            }
+            EdgePlacement::Inside { .. } => pulse.value(k as f64 * dt),
+        };
         let mut r = CascadeResponse {
             time: (0..n).map(|k| crate::grid::sample_time(dt, k)).collect(),
-            input: (0..n)
-                .map(|k| if k < k_end { pulse.amplitude } else { 0.0 })
-                .collect(),
+            input: (0..n).map(input_at).collect(),
             y1: Some(Vec::with_capacity(n)),
             y2: Vec::with_capacity(n),
             root_acceleration: Vec::with_capacity(n),
@@ -179,11 +206,10 @@ impl Cascade {
             r.tip_rel.push(w);
             r.tip_abs.push(y2 + w);
         };
-        record(&stepper, &mut r);
+        record(stepper.state(), &mut r);
         for k in 0..steps {
-            let u = if k < k_end { pulse.amplitude } else { 0.0 };
-            stepper.step(u, u);
-            record(&stepper, &mut r);
+            stepper.step();
+            record(stepper.state(), &mut r);
             let last = r.tip_abs[k + 1];
             if !last.is_finite() {
                 return Err(NumericalError::Diverged {
@@ -193,7 +219,7 @@ impl Cascade {
                 });
             }
         }
-        Ok(Some(r))
+        Ok(r)
     }
 
     /// The force-driven linear system (states `y1, y1', z2, z2', q_i, q_i'`).
@@ -224,14 +250,7 @@ impl Cascade {
                     false,
                 ),
                 PulseEvaluation::Recursion => {
-                    if let Some(r) = self.pulse_response_on_grid(p, dt, steps)? {
-                        return Ok(r);
-                    }
-                    let record = p.to_record(steps as f64 * dt);
-                    (
-                        self.force_system.record_response(&record, dt, steps)?,
-                        false,
-                    )
+                    return self.pulse_response_stepped(p, dt, steps);
                 }
             },
             Excitation::Force(r) => (self.force_system.record_response(r, dt, steps)?, false),

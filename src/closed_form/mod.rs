@@ -6,11 +6,13 @@
 
 pub mod cantilever;
 pub mod cascade;
+pub mod pulse_stepper;
 pub mod sdof;
 pub mod stepper;
 
 pub use crate::lti::LinearSystem;
 pub use cantilever::{cantilever_modes, cantilever_root, mode_shape, CantileverMode};
 pub use cascade::{Cascade, CascadeParameters, CascadeResponse, ModalResponse, PulseEvaluation};
+pub use pulse_stepper::{EdgePlacement, PulseStepper};
 pub use sdof::Sdof;
-pub use stepper::CascadeStepper;
+pub use stepper::{CascadeStepper, EdgeGains};

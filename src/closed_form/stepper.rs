@@ -21,6 +21,14 @@ struct ModeBlock {
     tip_shape: f64,
 }
 
+/// The input gains of one step that contains an input edge (see
+/// [`CascadeStepper::edge_gains`]): upstream rows, then `(q_i, q_i')` per mode.
+#[derive(Debug, Clone)]
+pub struct EdgeGains {
+    upstream: [f64; 4],
+    modes: Vec<[f64; 2]>,
+}
+
 /// Exact fixed-step recursion of the force-driven cascade.
 #[derive(Debug, Clone)]
 pub struct CascadeStepper {
@@ -114,6 +122,55 @@ impl CascadeStepper {
             let row = &p[r];
             ((row[0] * s[0] + row[1] * s[1]) + (row[2] * s[2] + row[3] * s[3]))
                 + (g0[r] * u0 + g1[r] * du)
+        });
+    }
+
+    /// The input gains of a step whose input is `u = 1` on `[0, h1)` and zero on
+    /// `[h1, dt)`, `0 < h1 < dt`: `int_0^h1 e^(A (dt - s)) b ds = G0(dt) - G0(dt - h1)`, in
+    /// the stepper's structured layout. One matrix exponential (of order `n + 1`, for
+    /// `G0(dt - h1)`): built once per pulse edge, not per step. `h2 = dt - h1` is passed as
+    /// the caller computes it (the general recursion's own sub-step).
+    pub fn edge_gains(&self, system: &LinearSystem, h2: f64) -> EdgeGains {
+        let tail = system.step_state(h2);
+        let upstream = std::array::from_fn(|r| self.upstream_g0[r] - tail[r]);
+        let modes = self
+            .modes
+            .iter()
+            .enumerate()
+            .map(|(i, block)| {
+                let rows = [4 + 2 * i, 5 + 2 * i];
+                [block.g0[0] - tail[rows[0]], block.g0[1] - tail[rows[1]]]
+            })
+            .collect();
+        EdgeGains { upstream, modes }
+    }
+
+    /// One exact step whose input is `u` up to an edge inside the step and zero after it,
+    /// with the edge's gains from [`CascadeStepper::edge_gains`] (same sums, same grouping
+    /// as [`CascadeStepper::step`]).
+    #[inline]
+    pub fn step_edge(&mut self, u: f64, gains: &EdgeGains) {
+        let s = self.upstream;
+        for ((block, m), g) in self
+            .modes
+            .iter()
+            .zip(self.modal.iter_mut())
+            .zip(&gains.modes)
+        {
+            let [r0, r1] = &block.phi;
+            let forced0 = g[0] * u;
+            let forced1 = g[1] * u;
+            let q = ((r0[0] * s[0] + r0[1] * s[1]) + (r0[2] * s[2] + r0[3] * s[3]))
+                + ((r0[4] * m[0] + r0[5] * m[1]) + forced0);
+            let q_rate = ((r1[0] * s[0] + r1[1] * s[1]) + (r1[2] * s[2] + r1[3] * s[3]))
+                + ((r1[4] * m[0] + r1[5] * m[1]) + forced1);
+            *m = [q, q_rate];
+        }
+        let p = &self.upstream_phi;
+        let g = &gains.upstream;
+        self.upstream = std::array::from_fn(|r| {
+            let row = &p[r];
+            ((row[0] * s[0] + row[1] * s[1]) + (row[2] * s[2] + row[3] * s[3])) + g[r] * u
         });
     }
 

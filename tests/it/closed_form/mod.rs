@@ -4,4 +4,5 @@ mod cantilever_modes;
 mod cantilever_roots;
 mod cascade_exact;
 mod paper_y0;
+mod pulse_stepper;
 mod sdof_closed_form;

@@ -25,6 +25,7 @@ use serde::Serialize;
 use super::drive::drive;
 use super::stepper::FixedStepper;
 use crate::error::{InputError, NumericalError};
+use crate::fe::linalg::banded::{band_row_product, HALF_BANDWIDTH};
 use crate::fe::linalg::{BandVector, BandedBordered, BandedLdl, ProfileCholesky, SymmetricProfile};
 use crate::fe::system::{LinearDynamics, SampledInput};
 
@@ -125,6 +126,83 @@ fn predict(u: &[f64], v: &[f64], a: &[f64], up: &mut [f64], vp: &mut [f64], c: [
     for ((((&u, &v), &a), up), vp) in u.iter().zip(v).zip(a).zip(up.iter_mut()).zip(vp.iter_mut()) {
         *up = u + cu1 * v + cu2 * a;
         *vp = v + cv * a;
+    }
+}
+
+/// One step on a band without border rows, fused into two passes over the DOFs (bit for
+/// bit the unfused `predict`, `negated_pair_product`, `solve_in_place`, `update`: the same
+/// operations in the same order, only the loops merged):
+///
+/// 1. forward, `i = 0..n`: predict `u~, v~` at `i + 3` (kept in a 7-wide window, never
+///    stored), `r_i = c b_i - (C v~)_i - (K u~)_i`, the forward substitution
+///    `y_i = r_i - sum_k L(i,i-k) y_(i-k)`, stored scaled `y_i / D_ii`;
+/// 2. backward, `j = n-1..0`: `a+_j = y_j / D_jj - sum_k L(j+k,j) a+_(j+k)` and at once the
+///    corrector `u_j, v_j, a_j`.
+///
+/// So each matrix row, each factor row and each state entry is read once per pass, and the
+/// multiply-adds of the products and the corrector fill the latency of the substitutions'
+/// dependency chains.
+#[allow(clippy::too_many_arguments)]
+fn fused_band_step(
+    damping: &BandedBordered,
+    stiffness: &BandedBordered,
+    factor: &BandedLdl,
+    load: &[f64],
+    load_scale: f64,
+    state: (&mut [f64], &mut [f64], &mut [f64]),
+    work: &mut [f64],
+    predictor: [f64; 3],
+    corrector: [f64; 5],
+) {
+    let (u, v, a) = state;
+    let n = u.len();
+    let (c_rows, k_rows) = (damping.padded_rows(), stiffness.padded_rows());
+    let f = factor.padded_rows();
+    assert!(
+        v.len() == n
+            && a.len() == n
+            && load.len() == n
+            && work.len() == n
+            && c_rows.len() == n + HALF_BANDWIDTH
+            && k_rows.len() == n + HALF_BANDWIDTH
+            && f.len() == n + HALF_BANDWIDTH
+    );
+    let [cu1, cu2, cv] = predictor;
+    let predict_at = |j: usize| {
+        if j < n {
+            (u[j] + cu1 * v[j] + cu2 * a[j], v[j] + cv * a[j])
+        } else {
+            (0.0, 0.0)
+        }
+    };
+    // windows [i-3, .., i+3] of the predicted u and v
+    let mut up = [0.0; 2 * HALF_BANDWIDTH + 1];
+    let mut vp = [0.0; 2 * HALF_BANDWIDTH + 1];
+    for d in 0..HALF_BANDWIDTH {
+        (up[HALF_BANDWIDTH + d], vp[HALF_BANDWIDTH + d]) = predict_at(d);
+    }
+    let (mut y3, mut y2, mut y1) = (0.0, 0.0, 0.0);
+    for i in 0..n {
+        (up[6], vp[6]) = predict_at(i + HALF_BANDWIDTH);
+        let r = load_scale * load[i]
+            - band_row_product(c_rows, i, &vp)
+            - band_row_product(k_rows, i, &up);
+        let fi = &f[i];
+        let y = r - fi[0] * y3 - fi[1] * y2 - fi[2] * y1;
+        (y3, y2, y1) = (y2, y1, y);
+        work[i] = y * fi[3];
+        up.copy_within(1.., 0);
+        vp.copy_within(1.., 0);
+    }
+    let [dt, b1, b2, g1, g] = corrector;
+    let (mut x1, mut x2, mut x3) = (0.0, 0.0, 0.0);
+    for j in (0..n).rev() {
+        let an = work[j] - f[j + 3][0] * x3 - f[j + 2][1] * x2 - f[j + 1][2] * x1;
+        (x3, x2, x1) = (x2, x1, an);
+        let (uj, vj, aj) = (&mut u[j], &mut v[j], &mut a[j]);
+        *uj += dt * *vj + b1 * *aj + b2 * an;
+        *vj += g1 * *aj + g * an;
+        *aj = an;
     }
 }
 
@@ -260,6 +338,22 @@ impl NewmarkStepper {
                 v_predicted,
                 rhs,
             } => {
+                if effective.border_rows() == 0 {
+                    fused_band_step(
+                        damping,
+                        stiffness,
+                        effective,
+                        &self.system.load,
+                        load,
+                        (u, v, a),
+                        rhs.band_mut(),
+                        predictor,
+                        corrector,
+                    );
+                    self.s = s_next;
+                    self.step_index += 1;
+                    return;
+                }
                 let band = effective.band_rows();
                 let (ub, uo) = u.split_at_mut(band);
                 let (vb, vo) = v.split_at_mut(band);
@@ -420,4 +514,70 @@ pub fn integrate(
 ) -> Result<(), NumericalError> {
     let mut stepper = NewmarkStepper::new(system, parameters, input.dt, input.right[0])?;
     drive(&mut stepper, input, watch, observe)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn band(n: usize, seed: f64) -> SymmetricProfile {
+        let mut a = SymmetricProfile::zeros((0..n).map(|i| i.saturating_sub(3)).collect());
+        for i in 0..n {
+            a.add(i, i, 6.0 + (i as f64 * seed).cos());
+            for k in 1..=3 {
+                if i >= k {
+                    a.add(i, i - k, 0.4 * (i as f64 * 0.37 * seed + k as f64).sin());
+                }
+            }
+        }
+        a
+    }
+
+    /// The fused pass pair is the unfused sequence (predict, pair product, solve, update)
+    /// with its loops merged: the same floating-point operations, so the same bits.
+    #[test]
+    fn the_fused_band_step_is_the_unfused_sequence_bit_for_bit() {
+        for n in [1usize, 2, 3, 4, 7, 40] {
+            let (c, k, s) = (band(n, 0.7), band(n, 1.3), band(n, 2.1));
+            let (cb, kb) = (
+                BandedBordered::from_profile(&c).unwrap(),
+                BandedBordered::from_profile(&k).unwrap(),
+            );
+            let ldl = BandedLdl::new(&s, "S").unwrap().unwrap();
+            let load: Vec<f64> = (0..n).map(|i| (i as f64 * 0.9).sin() - 0.3).collect();
+            let init = |p: f64| (0..n).map(|i| (i as f64 * p).sin()).collect::<Vec<f64>>();
+            let (mut u1, mut v1, mut a1) = (init(0.3), init(0.5), init(0.8));
+            let (mut u2, mut v2, mut a2) = (u1.clone(), v1.clone(), a1.clone());
+            let predictor = [1e-3, 2.5e-7, 5e-4];
+            let corrector = [1e-3, 2.5e-7, 2.5e-7, 5e-4, 5e-4];
+            let mut work = vec![0.0; n];
+            let (mut up, mut vp, mut rhs) = (
+                BandVector::zeros(n, 0),
+                BandVector::zeros(n, 0),
+                BandVector::zeros(n, 0),
+            );
+            for step in 0..5 {
+                let scale = 1.0 + step as f64;
+                fused_band_step(
+                    &cb,
+                    &kb,
+                    &ldl,
+                    &load,
+                    scale,
+                    (&mut u1, &mut v1, &mut a1),
+                    &mut work,
+                    predictor,
+                    corrector,
+                );
+                predict(&u2, &v2, &a2, up.band_mut(), vp.band_mut(), predictor);
+                BandedBordered::negated_pair_product(&cb, &vp, &kb, &up, &load, scale, &mut rhs);
+                ldl.solve_in_place(&mut rhs);
+                update(&mut u2, &mut v2, &mut a2, rhs.band(), corrector);
+                for (x, y) in [(&u1, &u2), (&v1, &v2), (&a1, &a2)] {
+                    let bits = |z: &Vec<f64>| z.iter().map(|w| w.to_bits()).collect::<Vec<_>>();
+                    assert_eq!(bits(x), bits(y), "n = {n}, step {step}");
+                }
+            }
+        }
+    }
 }

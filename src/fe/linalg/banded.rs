@@ -5,9 +5,9 @@
 //! Rows `0..band` have `A_ij = 0` for `|i - j| > 3` among themselves; rows `band..n` (the
 //! border, at most [`MAX_BORDER`]) may couple with every row. Storage:
 //!
-//! - band: the diagonal and the upper triangle only, `upper[k][3 + i] = A(i, i + k)`,
-//!   `k = 0..4`, with three leading zeros (and zero outside the matrix), so that
-//!   `(A x)_i = sum_k upper[k][3 + i] x_(i + k) + sum_(k >= 1) upper[k][3 + i - k] x_(i - k)`
+//! - band: the diagonal and the upper triangle only, row by row, `rows[3 + i][k] = A(i, i + k)`,
+//!   `k = 0..4`, with three leading zero rows (and zero outside the matrix), so that
+//!   `(A x)_i = sum_k rows[3 + i][k] x_(i + k) + sum_(k >= 1) rows[3 + i - k][k] x_(i - k)`
 //!   is a gather with fixed offsets over a padded `x` (three zeros either side): no branch, no
 //!   bounds check left in the loop, and each symmetric entry is stored (and streamed) once;
 //! - border row `t`: `A(band + t, 0..=band + t)`, dense.
@@ -16,8 +16,11 @@
 //! `D_jj = L_jj^2`, computed by [`super::ProfileCholesky`]: the border rows are last, so
 //! `L` has no fill outside this pattern) solves in three passes: forward (`y_i = b_i -
 //! sum_(k=1..3) L_(i,i-k) y_(i-k)`), scale by `D^-1`, backward (`x_j = y_j - sum_(k=1..3)
-//! L_(j+k,j) x_(j+k)`, with `L`'s columns stored as rows so both passes are dot products).
-//! Each pass's critical path is one multiply-add per DOF: about 25 flops per DOF in all.
+//! L_(j+k,j) x_(j+k)`). `L` is stored once, row by row with `1 / D` alongside
+//! (`[L(i,i-3), L(i,i-2), L(i,i-1), 1/D_ii]`): the forward pass reads row `i`, the backward
+//! pass the rows `j+1..=j+3` it has just read. Each pass's critical path is one multiply-add
+//! per DOF: about 25 flops per DOF in all. [`band_row_product`] and the `padded_rows` views
+//! let a stepper fuse its products with these passes (`fe::integrate::newmark`).
 
 use super::error::FactorError;
 use super::profile::SymmetricProfile;
@@ -108,7 +111,9 @@ fn split(a: &SymmetricProfile) -> Option<usize> {
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandedBordered {
     band: usize,
-    upper: [Vec<f64>; HALF_BANDWIDTH + 1],
+    /// `rows[3 + i][k] = A(i, i + k)`, `k = 0..4` (three leading zero rows, zero past the
+    /// band): one contiguous stream for the product.
+    rows: Vec<[f64; HALF_BANDWIDTH + 1]>,
     border: Vec<Vec<f64>>,
 }
 
@@ -121,19 +126,22 @@ impl BandedBordered {
     }
 
     fn from_entries(n: usize, band: usize, entry: impl Fn(usize, usize) -> f64) -> Self {
-        let upper = std::array::from_fn(|k| {
-            let mut v = vec![0.0; PAD];
-            v.extend((0..band).map(|i| if i + k < band { entry(i, i + k) } else { 0.0 }));
-            v
-        });
+        let mut rows = vec![[0.0; HALF_BANDWIDTH + 1]; PAD];
+        rows.extend(
+            (0..band)
+                .map(|i| std::array::from_fn(|k| if i + k < band { entry(i, i + k) } else { 0.0 })),
+        );
         let border = (band..n)
             .map(|r| (0..=r).map(|j| entry(r, j)).collect())
             .collect();
-        Self {
-            band,
-            upper,
-            border,
-        }
+        Self { band, rows, border }
+    }
+
+    /// The band rows with their padding: `padded_rows()[3 + i][k] = A(i, i + k)`, zero
+    /// outside the band (for fused kernels).
+    #[inline]
+    pub fn padded_rows(&self) -> &[[f64; HALF_BANDWIDTH + 1]] {
+        &self.rows
     }
 
     /// Number of band rows.
@@ -168,28 +176,13 @@ impl BandedBordered {
         let nb = a.border.len();
         assert!(load.len() == n + nb && x.border().len() == nb && z.border().len() == nb);
         let (xp, zp) = (x.padded(), z.padded());
-        // row i reads upper[k][3 + i] (A(i, i + k)) and upper[k][3 + i - k] (A(i - k, i))
-        fn hi(m: &BandedBordered, k: usize, n: usize) -> &[f64] {
-            &m.upper[k][PAD..PAD + n]
-        }
-        fn lo(m: &BandedBordered, k: usize, n: usize) -> &[f64] {
-            &m.upper[k][PAD - k..PAD - k + n]
-        }
-        let (ad, a1, a2, a3) = (hi(a, 0, n), hi(a, 1, n), hi(a, 2, n), hi(a, 3, n));
-        let (a1l, a2l, a3l) = (lo(a, 1, n), lo(a, 2, n), lo(a, 3, n));
-        let (bd, b1, b2, b3) = (hi(b, 0, n), hi(b, 1, n), hi(b, 2, n), hi(b, 3, n));
-        let (b1l, b2l, b3l) = (lo(b, 1, n), lo(b, 2, n), lo(b, 3, n));
-        let [xm3, xm2, xm1, x0, xp1, xp2, xp3] = std::array::from_fn(|d| &xp[d..d + n]);
-        let [zm3, zm2, zm1, z0, zp1, zp2, zp3] = std::array::from_fn(|d| &zp[d..d + n]);
         let lb = &load[..n];
-        let o = out.band_mut();
-        let o = &mut o[..n];
+        let o = &mut out.data[PAD..PAD + n];
         for i in 0..n {
-            let s = ad[i] * x0[i] + a1[i] * xp1[i] + a2[i] * xp2[i] + a3[i] * xp3[i];
-            let s = s + a1l[i] * xm1[i] + a2l[i] * xm2[i] + a3l[i] * xm3[i];
-            let t = bd[i] * z0[i] + b1[i] * zp1[i] + b2[i] * zp2[i] + b3[i] * zp3[i];
-            let t = t + b1l[i] * zm1[i] + b2l[i] * zm2[i] + b3l[i] * zm3[i];
-            o[i] = c * lb[i] - s - t;
+            let window = |p: &[f64]| *p[i..].first_chunk().expect("padded");
+            o[i] = c * lb[i]
+                - band_row_product(&a.rows, i, &window(xp))
+                - band_row_product(&b.rows, i, &window(zp));
         }
         if nb == 0 {
             return;
@@ -226,15 +219,35 @@ impl BandedBordered {
     }
 }
 
+/// `(A x)_i` over the band of a padded row storage `rows[3 + i][k] = A(i, i + k)`, with
+/// `x = [x_(i-3), .., x_(i+3)]` (zero outside the band): the upper entries left to right,
+/// then the lower ones.
+#[inline(always)]
+pub fn band_row_product(
+    rows: &[[f64; HALF_BANDWIDTH + 1]],
+    i: usize,
+    x: &[f64; 2 * HALF_BANDWIDTH + 1],
+) -> f64 {
+    let (r, m1, m2, m3) = (
+        &rows[PAD + i],
+        &rows[PAD + i - 1],
+        &rows[PAD + i - 2],
+        &rows[i],
+    );
+    let s = r[0] * x[3] + r[1] * x[4] + r[2] * x[5] + r[3] * x[6];
+    s + m1[1] * x[2] + m2[2] * x[1] + m3[3] * x[0]
+}
+
 /// `A = L D L^T` of a [`BandedBordered`]-shaped matrix, for allocation-free solves.
 #[derive(Debug, Clone)]
 pub struct BandedLdl {
     band: usize,
-    /// `lower[k][i] = L(i, i - 3 + k)`, k = 0..3 (zero before column 0).
-    lower: [Vec<f64>; HALF_BANDWIDTH],
-    /// `upper[k][j] = L(j + 1 + k, j)`, k = 0..3 (zero past the band).
-    upper: [Vec<f64>; HALF_BANDWIDTH],
-    inverse_d: Vec<f64>,
+    /// `rows[i] = [L(i, i - 3), L(i, i - 2), L(i, i - 1), 1 / D_ii]` (zero before column 0),
+    /// with three zero rows past the band: the forward pass reads row `i`, the backward pass
+    /// `L(j + k, j) = rows[j + k][3 - k]`, each entry stored once.
+    rows: Vec<[f64; HALF_BANDWIDTH + 1]>,
+    /// `1 / D` of the border rows.
+    border_inverse_d: Vec<f64>,
     /// Border rows of `L`: `border[t][j] = L(band + t, j)`, j < band + t.
     border: Vec<Vec<f64>>,
 }
@@ -252,38 +265,42 @@ impl BandedLdl {
         let l = |i: usize, j: usize| chol.factor_entry(i, j);
         let diag: Vec<f64> = (0..n).map(|i| l(i, i)).collect();
         let unit = |i: usize, j: usize| l(i, j) / diag[j];
-        let lower = std::array::from_fn(|k| {
-            (0..band)
-                .map(|i| {
-                    (i + k)
-                        .checked_sub(HALF_BANDWIDTH)
-                        .map_or(0.0, |j| unit(i, j))
-                })
-                .collect()
-        });
-        let upper = std::array::from_fn(|k| {
-            (0..band)
-                .map(|j| {
-                    let i = j + 1 + k;
-                    if i < band {
-                        unit(i, j)
+        let inverse_d: Vec<f64> = diag.iter().map(|d| 1.0 / (d * d)).collect();
+        let mut rows: Vec<[f64; HALF_BANDWIDTH + 1]> = (0..band)
+            .map(|i| {
+                std::array::from_fn(|k| {
+                    if k == HALF_BANDWIDTH {
+                        inverse_d[i]
                     } else {
-                        0.0
+                        (i + k)
+                            .checked_sub(HALF_BANDWIDTH)
+                            .map_or(0.0, |j| unit(i, j))
                     }
                 })
-                .collect()
-        });
-        let inverse_d = diag.iter().map(|d| 1.0 / (d * d)).collect();
+            })
+            .collect();
+        rows.extend([[0.0; HALF_BANDWIDTH + 1]; PAD]);
         let border = (band..n)
             .map(|r| (0..r).map(|j| unit(r, j)).collect())
             .collect();
         Ok(Some(Self {
             band,
-            lower,
-            upper,
-            inverse_d,
+            rows,
+            border_inverse_d: inverse_d[band..].to_vec(),
             border,
         }))
+    }
+
+    /// The factor's band rows: `padded_rows()[i] = [L(i, i - 3), L(i, i - 2), L(i, i - 1),
+    /// 1 / D_ii]`, then three zero rows (for fused kernels).
+    #[inline]
+    pub fn padded_rows(&self) -> &[[f64; HALF_BANDWIDTH + 1]] {
+        &self.rows
+    }
+
+    /// Number of border rows.
+    pub fn border_rows(&self) -> usize {
+        self.border.len()
     }
 
     /// Order of the factor.
@@ -301,16 +318,14 @@ impl BandedLdl {
         let n = self.band;
         let nb = self.border.len();
         assert!(x.band == n && x.border().len() == nb);
-        let [l0, l1, l2] = self.lower.each_ref().map(|v| &v[..n]);
-        let [u0, u1, u2] = self.upper.each_ref().map(|v| &v[..n]);
-        let dinv = &self.inverse_d[..n + nb];
+        let rows = &self.rows[..n + PAD];
         // forward, band: w[i + 3] = b_i - L(i,i-3) w[i] - L(i,i-2) w[i+1] - L(i,i-1) w[i+2]
         {
-            let w = &mut x.data[..n + 2 * PAD];
+            let w = &mut x.data[PAD..PAD + n];
             let (mut y3, mut y2, mut y1) = (0.0, 0.0, 0.0);
-            for i in 0..n {
-                let y = w[i + PAD] - l0[i] * y3 - l1[i] * y2 - l2[i] * y1;
-                w[i + PAD] = y;
+            for (w, r) in w.iter_mut().zip(rows) {
+                let y = *w - r[0] * y3 - r[1] * y2 - r[2] * y1;
+                *w = y;
                 (y3, y2, y1) = (y2, y1, y);
             }
         }
@@ -324,10 +339,10 @@ impl BandedLdl {
             x.border_mut()[t] -= s;
         }
         // scale
-        for (v, d) in x.band_mut().iter_mut().zip(&dinv[..n]) {
-            *v *= d;
+        for (v, r) in x.band_mut().iter_mut().zip(rows) {
+            *v *= r[HALF_BANDWIDTH];
         }
-        for (v, d) in x.border_mut().iter_mut().zip(&dinv[n..]) {
+        for (v, d) in x.border_mut().iter_mut().zip(&self.border_inverse_d) {
             *v *= d;
         }
         // backward, border
@@ -348,7 +363,7 @@ impl BandedLdl {
         let w = &mut x.data[PAD..PAD + n];
         let (mut x1, mut x2, mut x3) = (0.0, 0.0, 0.0);
         for j in (0..n).rev() {
-            let v = w[j] - u2[j] * x3 - u1[j] * x2 - u0[j] * x1;
+            let v = w[j] - rows[j + 3][0] * x3 - rows[j + 2][1] * x2 - rows[j + 1][2] * x1;
             w[j] = v;
             (x3, x2, x1) = (x2, x1, v);
         }

@@ -235,6 +235,9 @@ impl Cascade {
         steps: usize,
         pulse_evaluation: PulseEvaluation,
     ) -> Result<CascadeResponse, NumericalError> {
+        if let (Excitation::Pulse(p), PulseEvaluation::Recursion) = (excitation, pulse_evaluation) {
+            return self.pulse_response_stepped(p, dt, steps);
+        }
         // the input is evaluated at `k dt`; the reported times are rounded to the grid
         let input: Vec<f64> = (0..=steps)
             .map(|k| excitation.value(k as f64 * dt))
@@ -243,16 +246,12 @@ impl Cascade {
             .map(|k| crate::grid::sample_time(dt, k))
             .collect();
         let (rows, base) = match excitation {
-            Excitation::Pulse(p) => match pulse_evaluation {
-                PulseEvaluation::Direct => (
-                    self.force_system
-                        .pulse_response(p.amplitude, p.duration, dt, steps)?,
-                    false,
-                ),
-                PulseEvaluation::Recursion => {
-                    return self.pulse_response_stepped(p, dt, steps);
-                }
-            },
+            // `Recursion` returned above
+            Excitation::Pulse(p) => (
+                self.force_system
+                    .pulse_response(p.amplitude, p.duration, dt, steps)?,
+                false,
+            ),
             Excitation::Force(r) => (self.force_system.record_response(r, dt, steps)?, false),
             Excitation::BaseAcceleration(r) => {
                 (self.base_system.record_response(r, dt, steps)?, true)

@@ -167,39 +167,49 @@ fn fused_band_step(
             && k_rows.len() == n + HALF_BANDWIDTH
             && f.len() == n + HALF_BANDWIDTH
     );
+    type Row = [f64; HALF_BANDWIDTH + 1];
+    let four = |w: &[Row]| -> [Row; 4] { w.try_into().expect("windows of 4") };
     let [cu1, cu2, cv] = predictor;
-    let predict_at = |j: usize| {
-        if j < n {
-            (u[j] + cu1 * v[j] + cu2 * a[j], v[j] + cv * a[j])
-        } else {
-            (0.0, 0.0)
-        }
-    };
-    // windows [i-3, .., i+3] of the predicted u and v
+    let predicted = |((u, v), a): ((&f64, &f64), &f64)| (u + cu1 * v + cu2 * a, v + cv * a);
+    // the predicted (u, v) at i + 3, zero past the band
+    let lead = HALF_BANDWIDTH.min(n);
+    let mut leads = u[lead..]
+        .iter()
+        .zip(&v[lead..])
+        .zip(&a[lead..])
+        .map(predicted)
+        .chain(std::iter::repeat((0.0, 0.0)));
+    // windows [i-3, .., i+3] of the predicted u and v, shifted in at the top of the loop
     let mut up = [0.0; 2 * HALF_BANDWIDTH + 1];
     let mut vp = [0.0; 2 * HALF_BANDWIDTH + 1];
-    for d in 0..HALF_BANDWIDTH {
-        (up[HALF_BANDWIDTH + d], vp[HALF_BANDWIDTH + d]) = predict_at(d);
+    for (d, p) in u[..lead]
+        .iter()
+        .zip(&v[..lead])
+        .zip(&a[..lead])
+        .map(predicted)
+        .enumerate()
+    {
+        (up[HALF_BANDWIDTH + 1 + d], vp[HALF_BANDWIDTH + 1 + d]) = p;
     }
     let (mut y3, mut y2, mut y1) = (0.0, 0.0, 0.0);
-    for i in 0..n {
-        (up[6], vp[6]) = predict_at(i + HALF_BANDWIDTH);
-        let r = load_scale * load[i]
-            - band_row_product(c_rows, i, &vp)
-            - band_row_product(k_rows, i, &up);
-        let fi = &f[i];
+    let rows = c_rows.windows(4).zip(k_rows.windows(4));
+    for (((w, l), fi), (cr, kr)) in work.iter_mut().zip(load).zip(&f[..n]).zip(rows) {
+        let (ul, vl) = leads.next().unwrap_or((0.0, 0.0));
+        up = [up[1], up[2], up[3], up[4], up[5], up[6], ul];
+        vp = [vp[1], vp[2], vp[3], vp[4], vp[5], vp[6], vl];
+        let r =
+            load_scale * l - band_row_product(&four(cr), &vp) - band_row_product(&four(kr), &up);
         let y = r - fi[0] * y3 - fi[1] * y2 - fi[2] * y1;
         (y3, y2, y1) = (y2, y1, y);
-        work[i] = y * fi[3];
-        up.copy_within(1.., 0);
-        vp.copy_within(1.., 0);
+        *w = y * fi[3];
     }
     let [dt, b1, b2, g1, g] = corrector;
     let (mut x1, mut x2, mut x3) = (0.0, 0.0, 0.0);
-    for j in (0..n).rev() {
-        let an = work[j] - f[j + 3][0] * x3 - f[j + 2][1] * x2 - f[j + 1][2] * x1;
+    let state = u.iter_mut().zip(v.iter_mut()).zip(a.iter_mut());
+    for (((uj, vj), aj), (w, fw)) in state.zip(work.iter().zip(f.windows(4))).rev() {
+        let fw = four(fw);
+        let an = w - fw[3][0] * x3 - fw[2][1] * x2 - fw[1][2] * x1;
         (x3, x2, x1) = (x2, x1, an);
-        let (uj, vj, aj) = (&mut u[j], &mut v[j], &mut a[j]);
         *uj += dt * *vj + b1 * *aj + b2 * an;
         *vj += g1 * *aj + g * an;
         *aj = an;

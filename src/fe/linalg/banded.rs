@@ -178,11 +178,16 @@ impl BandedBordered {
         let (xp, zp) = (x.padded(), z.padded());
         let lb = &load[..n];
         let o = &mut out.data[PAD..PAD + n];
-        for i in 0..n {
-            let window = |p: &[f64]| *p[i..].first_chunk().expect("padded");
-            o[i] = c * lb[i]
-                - band_row_product(&a.rows, i, &window(xp))
-                - band_row_product(&b.rows, i, &window(zp));
+        let four = |w: &[[f64; HALF_BANDWIDTH + 1]]| -> [[f64; HALF_BANDWIDTH + 1]; 4] {
+            w.try_into().expect("windows of 4")
+        };
+        let seven = |w: &[f64]| -> [f64; 2 * PAD + 1] { w.try_into().expect("windows of 7") };
+        let rows = a.rows.windows(4).zip(b.rows.windows(4));
+        let xs = xp.windows(2 * PAD + 1).zip(zp.windows(2 * PAD + 1));
+        for ((o, l), ((ra, rb), (xw, zw))) in o.iter_mut().zip(lb).zip(rows.zip(xs)) {
+            *o = c * l
+                - band_row_product(&four(ra), &seven(xw))
+                - band_row_product(&four(rb), &seven(zw));
         }
         if nb == 0 {
             return;
@@ -219,21 +224,16 @@ impl BandedBordered {
     }
 }
 
-/// `(A x)_i` over the band of a padded row storage `rows[3 + i][k] = A(i, i + k)`, with
-/// `x = [x_(i-3), .., x_(i+3)]` (zero outside the band): the upper entries left to right,
-/// then the lower ones.
+/// `(A x)_i` over the band from the padded row storage's rows `3 + i - 3 ..= 3 + i`
+/// (`rows[k][m] = A(i - 3 + k, i - 3 + k + m)`, as `padded_rows().windows(4)` yields them),
+/// with `x = [x_(i-3), .., x_(i+3)]` (zero outside the band): the upper entries left to
+/// right, then the lower ones.
 #[inline(always)]
 pub fn band_row_product(
-    rows: &[[f64; HALF_BANDWIDTH + 1]],
-    i: usize,
+    rows: &[[f64; HALF_BANDWIDTH + 1]; HALF_BANDWIDTH + 1],
     x: &[f64; 2 * HALF_BANDWIDTH + 1],
 ) -> f64 {
-    let (r, m1, m2, m3) = (
-        &rows[PAD + i],
-        &rows[PAD + i - 1],
-        &rows[PAD + i - 2],
-        &rows[i],
-    );
+    let [m3, m2, m1, r] = rows;
     let s = r[0] * x[3] + r[1] * x[4] + r[2] * x[5] + r[3] * x[6];
     s + m1[1] * x[2] + m2[2] * x[1] + m3[3] * x[0]
 }

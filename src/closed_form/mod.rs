@@ -6,11 +6,13 @@
 
 pub(crate) mod cantilever;
 pub(crate) mod cascade;
+pub(crate) mod pulse_stepper;
 pub(crate) mod sdof;
 pub(crate) mod stepper;
 
 pub use crate::lti::LinearSystem;
 pub use cantilever::{cantilever_modes, cantilever_root, mode_shape, CantileverMode};
 pub use cascade::{Cascade, CascadeParameters, CascadeResponse, ModalResponse, PulseEvaluation};
+pub use pulse_stepper::{EdgePlacement, PulseStepper};
 pub use sdof::Sdof;
-pub use stepper::CascadeStepper;
+pub use stepper::{CascadeStepper, EdgeGains};

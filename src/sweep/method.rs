@@ -146,36 +146,27 @@ impl SweepMethod {
         steps: usize,
         scratch: &mut Scratch,
     ) -> Result<CaseMetrics, Error> {
-        if let SweepMethod::Drive(_) = self {
-            return Err(crate::error::InputError::invalid(
-                "sweep",
-                "method",
-                "drive",
-                "the drive's metrics are not the boom's: use SweepMethod::solve_case",
-            )
-            .into());
-        }
+        let fe = match self {
+            SweepMethod::Drive(_) => {
+                return Err(crate::error::InputError::invalid(
+                    "sweep",
+                    "method",
+                    "drive",
+                    "the drive's metrics are not the boom's: use SweepMethod::solve_case",
+                )
+                .into())
+            }
+            SweepMethod::ClosedForm => None,
+            SweepMethod::FeModal(fe) | SweepMethod::Fe(fe) => Some(*fe),
+        };
         let cascade = Cascade::new(CascadeParameters::from_model(&case.model, modes)?);
         let pulse = RectangularPulse {
             amplitude: case.pulse_force,
             duration: case.model.pulse_duration_at(case.speed),
         };
-        match self {
-            SweepMethod::ClosedForm => {
-                if let Some(m) = closed_form_on_grid(&cascade, &pulse, dt, steps, scratch)? {
-                    return Ok(m);
-                }
-                let r = cascade.respond(
-                    &Excitation::Pulse(pulse),
-                    dt,
-                    steps,
-                    PulseEvaluation::Recursion,
-                )?;
-                Ok(metrics_of(&r.time, &r.tip_abs, &r.tip_rel))
-            }
-            SweepMethod::Drive(_) => unreachable!("refused above"),
-            SweepMethod::FeModal(fe) | SweepMethod::Fe(fe) => {
-                let mut fe = *fe;
+        match fe {
+            None => Ok(closed_form_stepped(&cascade, &pulse, dt, steps, scratch)?),
+            Some(mut fe) => {
                 if let Some(n) = case.elements {
                     fe.elements = n;
                 }
@@ -211,22 +202,17 @@ fn metrics_of(time: &[f64], tip_abs: &[f64], tip_rel: &[f64]) -> CaseMetrics {
     }
 }
 
-/// The structured exact recursion with the pulse edges on the grid, keeping the absolute tip
-/// history only (reused buffer) and the relative tip's extremes on the fly. `None` when an
-/// edge is off the grid. The same operations as [`Cascade::pulse_response_on_grid`], so the
-/// same numbers.
-fn closed_form_on_grid(
+/// The structured exact recursion of the pulse ([`Cascade::pulse_stepper`]: an edge on the
+/// grid, or inside a step split exactly), keeping the absolute tip history only (reused
+/// buffer) and the relative tip's extremes on the fly. On the grid the same operations as
+/// [`Cascade::pulse_response_on_grid`], so the same numbers.
+fn closed_form_stepped(
     cascade: &Cascade,
     pulse: &RectangularPulse,
     dt: f64,
     steps: usize,
     scratch: &mut Scratch,
-) -> Result<Option<CaseMetrics>, NumericalError> {
-    let k_end = (pulse.duration / dt).round();
-    if (pulse.duration - k_end * dt).abs() > crate::lti::GRID_SNAP_TOLERANCE * dt {
-        return Ok(None);
-    }
-    let k_end = k_end as usize;
+) -> Result<CaseMetrics, NumericalError> {
     let n = steps + 1;
     if scratch.time.len() != n || scratch.time.get(1) != Some(&crate::grid::sample_time(dt, 1)) {
         scratch.time.clear();
@@ -234,10 +220,12 @@ fn closed_form_on_grid(
             .time
             .extend((0..n).map(|k| crate::grid::sample_time(dt, k)));
     }
-    let mut stepper = cascade.stepper(dt);
+    // the pulse's edge on the grid or inside a step (split exactly: one exponential a case)
+    let mut pulse_stepper = cascade.pulse_stepper(pulse, dt);
     let tip_abs = &mut scratch.tip_abs;
     tip_abs.clear();
     tip_abs.reserve(n);
+    let stepper = pulse_stepper.state();
     let w0 = stepper.tip_rel();
     tip_abs.push(stepper.root_displacement() + w0);
     let mut rel = Extrema {
@@ -247,8 +235,8 @@ fn closed_form_on_grid(
         t_min: 0.0,
     };
     for k in 0..steps {
-        let u = if k < k_end { pulse.amplitude } else { 0.0 };
-        stepper.step(u, u);
+        pulse_stepper.step();
+        let stepper = pulse_stepper.state();
         let w = stepper.tip_rel();
         let a = stepper.root_displacement() + w;
         if !a.is_finite() {
@@ -269,10 +257,10 @@ fn closed_form_on_grid(
         }
     }
     let time = &scratch.time[..];
-    Ok(Some(CaseMetrics {
+    Ok(CaseMetrics {
         tip_abs: metrics::extrema(time, tip_abs),
         tip_rel: rel,
         period_s: metrics::dominant_period(time, tip_abs),
         settling_time_s: metrics::settling_time(time, tip_abs, metrics::SETTLING_FRACTION),
-    }))
+    })
 }

@@ -8,8 +8,9 @@
 //! A constant response is a valid result (a zero force, a record outside the simulated
 //! window), but some measures are then undefined: the correlation when either series has
 //! zero variance, both ratios when the reference's peak `max_k |x_k|` is zero.
-//! [`response_agreement`] reports such a measure as `None` (serialised as `null`) and never
-//! panics; [`agreement`] is the strict form for two responses known to vary.
+//! [`response_agreement`] reports such a measure as `None` (serialised as `null`);
+//! [`agreement`] is the strict form, for two responses expected to vary, and returns
+//! [`MetricsError::Constant`] naming the constant series instead. Neither panics.
 
 use serde::Serialize;
 
@@ -59,20 +60,33 @@ pub fn response_agreement(
     })
 }
 
-/// Compares `candidate` with `reference`, two responses of equal length that both vary.
+/// Compares `candidate` with `reference`, two responses of equal length expected to vary.
 ///
-/// # Panics
-/// If the lengths differ or a measure is undefined (a constant series); use
-/// [`response_agreement`] for responses that may be constant.
-pub fn agreement(reference: &[f64], candidate: &[f64]) -> Agreement {
-    let a = response_agreement(reference, candidate).expect("responses of equal length");
+/// # Errors
+/// [`MetricsError::LengthMismatch`] if the lengths differ; [`MetricsError::Constant`] if a
+/// measure is undefined: the reference is constant, or all zero (`which = "reference"`), or
+/// the candidate is constant (`which = "candidate"`). Use [`response_agreement`] to keep the
+/// defined measures of such a pair.
+pub fn agreement(reference: &[f64], candidate: &[f64]) -> Result<Agreement, MetricsError> {
+    let a = response_agreement(reference, candidate)?;
     match (a.correlation, a.max_abs_diff_over_peak, a.peak_rel_error) {
-        (Some(correlation), Some(max_abs_diff_over_peak), Some(peak_rel_error)) => Agreement {
+        (Some(correlation), Some(max_abs_diff_over_peak), Some(peak_rel_error)) => Ok(Agreement {
             correlation,
             max_abs_diff_over_peak,
             peak_rel_error,
-        },
-        _ => panic!("agreement of a constant response is undefined: {a:?}"),
+        }),
+        (_, None, _) | (_, _, None) => Err(MetricsError::Constant { which: "reference" }),
+        (None, ..) => {
+            // both ratios are defined, so the reference has a non-zero peak
+            let constant = |v: &[f64]| v.iter().all(|x| *x == v[0]);
+            Err(MetricsError::Constant {
+                which: if constant(reference) {
+                    "reference"
+                } else {
+                    "candidate"
+                },
+            })
+        }
     }
 }
 
@@ -87,7 +101,7 @@ mod tests {
     fn identical_and_scaled_series() {
         let x: Vec<f64> = (0..100).map(|k| (k as f64 * 0.1).sin()).collect();
         let y: Vec<f64> = x.iter().map(|v| 1.1 * v).collect();
-        let c = agreement(&x, &y);
+        let c = agreement(&x, &y).unwrap();
         assert!((c.correlation - 1.0).abs() < EXACT);
         assert!((c.peak_rel_error - 0.1).abs() < EXACT);
         assert!((c.max_abs_diff_over_peak - 0.1).abs() < EXACT);
@@ -113,5 +127,21 @@ mod tests {
         let json = serde_json::to_string(&response_agreement(&zero, &x).unwrap()).unwrap();
         assert!(json.contains("\"correlation\":null"), "{json}");
         assert!(response_agreement(&zero, &x[..10]).is_err());
+    }
+
+    #[test]
+    fn strict_agreement_names_the_constant_series() {
+        let x: Vec<f64> = (0..50).map(|k| (k as f64 * 0.3).sin()).collect();
+        let reference = |which| Err(MetricsError::Constant { which });
+        assert_eq!(agreement(&[0.0; 50], &x), reference("reference"));
+        assert_eq!(agreement(&[2.0; 50], &x), reference("reference"));
+        assert_eq!(agreement(&x, &[2.0; 50]), reference("candidate"));
+        assert_eq!(
+            agreement(&x, &x[..10]),
+            Err(MetricsError::LengthMismatch {
+                left: 50,
+                right: 10
+            })
+        );
     }
 }

@@ -31,7 +31,7 @@ pub enum MetricsError {
     /// A series does not vary, so a correlation or a normalisation is undefined.
     #[error("the {which} series is constant (zero variance or zero peak)")]
     Constant {
-        /// Which series (`simulated` or `measured`).
+        /// Which series (`simulated` or `measured`; `reference` or `candidate`).
         which: &'static str,
     },
     /// The measured record never goes above (or below) zero, so the relative error of that

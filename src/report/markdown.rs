@@ -53,3 +53,11 @@ pub fn opt_s3(x: Option<f64>) -> String {
 pub fn sci(x: f64) -> String {
     format!("{x:.1e}")
 }
+
+/// Shown for a measure the series do not define (a constant response).
+pub const UNDEFINED: &str = "undefined";
+
+/// An optional measure formatted by `format`, [`UNDEFINED`] when absent.
+pub fn opt_or_undefined(x: Option<f64>, format: impl Fn(f64) -> String) -> String {
+    x.map_or_else(|| UNDEFINED.to_string(), format)
+}

@@ -3,11 +3,11 @@
 //! the coupled model against the one-way cascade.
 
 use super::cases::{self, Drive, TipMetrics, MANY_MODES};
-use super::markdown::{m4, sci, MdTable};
+use super::markdown::{m4, opt_or_undefined, sci, MdTable};
 use super::Section;
 use crate::error::Error;
 use crate::fe::{frequency_table, Coupling, DampingModel, MassKind, Solver};
-use crate::metrics::agreement;
+use crate::metrics::{response_agreement, ResponseAgreement};
 use crate::model::{Model, KMH_TO_M_PER_S};
 
 /// Element counts of the convergence table.
@@ -16,6 +16,19 @@ pub const CONVERGENCE_ELEMENTS: [usize; 4] = [5, 10, 20, 40];
 /// Newmark step of the FE-vs-closed-form transient table, s: 10 modes reach ~300 Hz, which
 /// need this step to be resolved (the report's other runs use 1 ms).
 pub const TRANSIENT_DT: f64 = 1e-4;
+
+/// The agreement of two tip histories of one grid; a measure a constant response leaves
+/// undefined is `None` (shown as "undefined"), never a panic. Histories of different lengths
+/// (two runs that should share a grid) are a numerical error.
+pub fn agreement_of(reference: &[f64], candidate: &[f64]) -> Result<ResponseAgreement, Error> {
+    response_agreement(reference, candidate).map_err(|e| {
+        Error::Numerical(crate::error::NumericalError::Diverged {
+            time: 0.0,
+            step: 0,
+            detail: format!("the two tip histories compared in the report: {e}"),
+        })
+    })
+}
 
 /// FE modes vs closed form, and the observed convergence order.
 pub fn modes(model: &Model) -> Result<Section, Error> {
@@ -91,13 +104,13 @@ pub fn transients(model: &Model) -> Result<Section, Error> {
                 fe,
                 TRANSIENT_DT,
             )?;
-            let a = agreement(&cf.tip_abs, &f.tip_abs);
+            let a = agreement_of(&cf.tip_abs, &f.tip_abs)?;
             t.row(vec![
                 format!("{v}"),
                 modes.to_string(),
-                format!("{:.6}", a.correlation),
-                sci(a.max_abs_diff_over_peak),
-                sci(a.peak_rel_error),
+                opt_or_undefined(a.correlation, |r| format!("{r:.6}")),
+                opt_or_undefined(a.max_abs_diff_over_peak, sci),
+                opt_or_undefined(a.peak_rel_error, sci),
             ]);
         }
     }
@@ -144,12 +157,12 @@ pub fn solvers_and_coupling(model: &Model) -> Result<Section, Error> {
             cases::fe_request(solver, Coupling::OneWay, rayleigh),
         )?;
         let m = TipMetrics::of(&f.time, &f.tip_abs);
-        let a = agreement(&reference.tip_abs, &f.tip_abs);
+        let a = agreement_of(&reference.tip_abs, &f.tip_abs)?;
         t.row(vec![
             name.into(),
             m4(m.up.0),
             m4(m.down.0),
-            sci(a.max_abs_diff_over_peak),
+            opt_or_undefined(a.max_abs_diff_over_peak, sci),
         ]);
     }
     let mut c = MdTable::new(&[

@@ -372,29 +372,42 @@ fn deeply_nested_model_text_is_an_error_not_a_stack_overflow() {
     }
 }
 
+/// Elements of a mesh above the old dense refusal of diffsol (2360 elements at 2 GiB).
+const ABOVE_OLD_DENSE_LIMIT_ELEMENTS: usize = 5000;
+
+/// Stored entries per state of the first-order form: bands of 7 in K, C and M, two
+/// identities, at most 2 in `b g^T` per boom DOF (two states).
+const MAX_ENTRIES_PER_STATE: f64 = 12.5;
+
 #[test]
-fn item2_a_diffsol_run_beyond_the_memory_budget_is_refused_before_it_allocates() {
-    use boomdyn::fe::adaptive::{probe_bytes, ADAPTIVE_MEMORY_BUDGET_BYTES};
-    use boomdyn::fe::simulate::simulate;
-    use boomdyn::fe::{FeRequest, Solver};
-    // 5000 elements: 2 DOFs per node, 2 states per DOF, 4 cascade states
-    let nstates = 4 * 5000 + 4;
-    assert!(probe_bytes(nstates) > ADAPTIVE_MEMORY_BUDGET_BYTES);
-    let m = model();
-    let cf = pulse_response(&m, 4800.0);
-    let excitation = boomdyn::excitation::Excitation::Pulse(RectangularPulse {
-        amplitude: 4800.0,
-        duration: m.pulse_duration_at(m.default_speed),
-    });
-    let request = FeRequest {
-        elements: 5000,
-        solver: Solver::diffsol(),
-        ..FeRequest::default()
-    };
-    let e = simulate(&m, &request, &excitation, &cf, DT_S, STEPS, 1).unwrap_err();
-    let msg = e.to_string();
+fn item2_diffsol_at_a_mesh_above_the_old_dense_limit_is_sparse_and_within_budget() {
+    use boomdyn::fe::adaptive::{sparse_reference_bytes, ADAPTIVE_MEMORY_BUDGET_BYTES};
+    use boomdyn::fe::boom::DampedBoom;
+    use boomdyn::fe::integrate::FirstOrderEquations;
+    use boomdyn::fe::one_way::one_way_system;
+    use boomdyn::fe::DampingModel;
+    use boomdyn::reference::UniformCantilever;
+    let boom = DampedBoom::new(
+        UniformCantilever::type_a().mesh(ABOVE_OLD_DENSE_LIMIT_ELEMENTS),
+        DampingModel::default(),
+        0.12,
+    )
+    .unwrap();
+    let system = one_way_system(&boom);
+    let parameters = CascadeParameters::from_model(&model(), 1).unwrap();
+    let eqn = FirstOrderEquations::new(&system, Some(&parameters)).unwrap();
+    let nstates = 2 * system.dofs() + 4;
+    // the dense probe diffsol's closure builder needed, 24 n^2 bytes, was over the budget
+    assert!(24 * (nstates as u64).pow(2) > ADAPTIVE_MEMORY_BUDGET_BYTES);
+    let (jacobian, mass) = eqn.nonzeros();
+    let bound = FirstOrderEquations::stored_entries_bound(&system, true);
+    assert!(jacobian + mass <= bound, "{jacobian} + {mass} > {bound}");
+    let per_state = (jacobian + mass) as f64 / nstates as f64;
     assert!(
-        msg.contains("MiB budget") && msg.contains("2048 MiB"),
-        "{msg}"
+        per_state <= MAX_ENTRIES_PER_STATE,
+        "{per_state} entries per state"
     );
+    // about 50 MB: under a tenth of the budget, which the dense probe exceeded 4.5 times
+    let needed = sparse_reference_bytes(nstates, bound);
+    assert!(needed < ADAPTIVE_MEMORY_BUDGET_BYTES / 10, "{needed} bytes");
 }

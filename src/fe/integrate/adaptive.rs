@@ -15,20 +15,19 @@
 //! keeps its own loop (step, stop at each record sample, interpolate onto the grid) and does
 //! not implement the fixed-step trait [`super::FixedStepper`] nor run in [`super::drive()`].
 //!
-//! Memory: diffsol 0.19's builder finds the sparsity of the Jacobian and of the mass matrix
-//! by probing every column at once with a vector of `n^2` lanes (`n` states), held twice on
-//! the device side and once copied to the host, so building the problem takes about
-//! `24 n^2` bytes even though the matrices and their LU are sparse (5000 elements: n = 20004,
-//! 9.6 GB). [`probe_bytes`] states that cost and runs above [`ADAPTIVE_MEMORY_BUDGET_BYTES`]
-//! are refused before anything is allocated. Removing the probe needs the equations given to
-//! diffsol with their sparsity (`OdeBuilder::build_from_eqn` with operators that assemble
-//! K, C and M directly).
-
-use std::cell::Cell;
+//! The equations are given to diffsol with their sparse operators and known sparsity
+//! ([`super::first_order`], built by `OdeBuilder::build_from_eqn`): no `n x n` matrix is
+//! formed, and the memory is linear in the stored entries of `K`, `C` and `M`
+//! ([`sparse_reference_bytes`]). Runs above [`ADAPTIVE_MEMORY_BUDGET_BYTES`] (only a dense
+//! modal damping matrix on a large mesh could get there) are refused before the solver is
+//! built. (diffsol's `OdeBuilder::build` from closures would probe the sparsity with an
+//! `n^2`-lane vector, about `24 n^2` bytes: 9.6 GB at 5000 elements.)
 
 use ::diffsol::{
     FaerSparseLU, FaerSparseMat, OdeBuilder, OdeSolverMethod, OdeSolverStopReason, Vector,
 };
+
+use super::first_order::{FirstOrderEquations, InputSegment, STAGE_STATES};
 
 use crate::closed_form::CascadeParameters;
 use crate::error::NumericalError;
@@ -48,11 +47,23 @@ pub const MAX_ADAPTIVE_STEPS: usize = 5_000_000;
 /// Largest memory the adaptive reference may take, bytes (2 GiB, the command-line budget).
 pub const ADAPTIVE_MEMORY_BUDGET_BYTES: u64 = 2 << 30;
 
-/// Bytes diffsol's sparsity probe allocates for `nstates` states: `3 * 8 * nstates^2`
-/// (two device vectors of `nstates^2` lanes and one host copy; see the module doc).
-pub fn probe_bytes(nstates: usize) -> u64 {
-    let n = nstates as u64;
-    n.saturating_mul(n).saturating_mul(24)
+/// Bytes the adaptive reference holds per stored entry of the first-order Jacobian and
+/// mass matrix, counted (not fitted): the operators' matrices, the solver's copies of both,
+/// the iteration matrix `B - c h J` on their union and the LU's copy of it are six copies of
+/// 16 bytes (value and row index), 96 bytes; the LU factors with their fill are allowed as
+/// much again.
+pub const BYTES_PER_STORED_ENTRY: u64 = 192;
+
+/// Bytes per state for the vectors: the state, the four stage increments, the error and
+/// Newton work vectors, the tolerances and the input column (about 20 vectors of `f64`).
+pub const BYTES_PER_STATE: u64 = 160;
+
+/// Memory the adaptive reference needs for `nstates` states and `stored_entries` stored
+/// entries of the first-order Jacobian and mass matrix together, bytes (linear in both).
+pub fn sparse_reference_bytes(nstates: usize, stored_entries: usize) -> u64 {
+    (stored_entries as u64)
+        .saturating_mul(BYTES_PER_STORED_ENTRY)
+        .saturating_add((nstates as u64).saturating_mul(BYTES_PER_STATE))
 }
 
 /// What drives the adaptive run.
@@ -106,68 +117,28 @@ pub fn integrate_adaptive(
         AdaptiveDrive::Input(r) => (r, None),
         AdaptiveDrive::CascadeStages { parameters, force } => (force, Some(parameters.clone())),
     };
-    let ns = if stages.is_some() { 4 } else { 0 };
+    let ns = if stages.is_some() { STAGE_STATES } else { 0 };
     let nstates = ns + 2 * n;
-    let needed_bytes = probe_bytes(nstates);
+    // known from the profiles before anything is assembled
+    let stored_entries = FirstOrderEquations::stored_entries_bound(system, stages.is_some());
+    let needed_bytes = sparse_reference_bytes(nstates, stored_entries);
     if needed_bytes > ADAPTIVE_MEMORY_BUDGET_BYTES {
         return Err(NumericalError::OverBudget {
-            what: format!("the adaptive (diffsol) reference with {nstates} states"),
+            what: format!(
+                "the adaptive (diffsol) reference with {nstates} states and {stored_entries} \
+                 stored matrix entries"
+            ),
             needed_bytes,
             limit_bytes: ADAPTIVE_MEMORY_BUDGET_BYTES,
-            hint: "use fewer elements, or the Newmark or HHT solver".into(),
+            hint: "use fewer elements, Rayleigh damping, or the Newmark or HHT solver".into(),
         });
     }
-    // the input on the current segment: (t_a, s_a, t_b, s_b), linear in between
-    let segment = Cell::new((0.0f64, 0.0f64, 1.0f64, 0.0f64));
-    let input = |t: f64| {
-        let (ta, sa, tb, sb) = segment.get();
-        if tb > ta {
-            sa + (sb - sa) * (t - ta) / (tb - ta)
-        } else {
-            sa
-        }
-    };
-    // x' = A x + e F: `rhs_core(x, force, y)` writes the right-hand side (without the mass)
-    let rhs_core = |x: &[f64], force: f64, y: &mut [f64]| {
-        let s = if let Some(p) = &stages {
-            let (y1, v1, z2, u2) = (x[0], x[1], x[2], x[3]);
-            let a1 = (force - p.axle_damping * v1 - p.axle_stiffness * y1) / p.axle_mass;
-            let a2 = -(p.suspension_damping * u2 + p.suspension_stiffness * z2) / p.root_mass;
-            y[0] = v1;
-            y[1] = a1;
-            y[2] = u2;
-            y[3] = -a1 + a2;
-            a2
-        } else {
-            force
-        };
-        let (u, v) = x[ns..].split_at(n);
-        let (yu, yv) = y[ns..].split_at_mut(n);
-        yu.copy_from_slice(v);
-        for (yi, b) in yv.iter_mut().zip(&system.load) {
-            *yi = b * s;
-        }
-        system.stiffness.mul_vec_add(-1.0, u, yv);
-        system.damping.mul_vec_add(-1.0, v, yv);
-    };
+    let equations = FirstOrderEquations::new(system, stages.as_ref())?;
     let problem = OdeBuilder::<SparseMatrix>::new()
         .rtol(rtol)
         .atol([REFERENCE_ATOL])
         .h0(dt)
-        .rhs_implicit(
-            |x: &[f64], _p: &[f64], t: f64, y: &mut [f64]| rhs_core(x, input(t), y),
-            |_x: &[f64], _p: &[f64], _t: f64, v: &[f64], y: &mut [f64]| rhs_core(v, 0.0, y),
-        )
-        .mass(|v: &[f64], _p: &[f64], _t: f64, beta: f64, y: &mut [f64]| {
-            for i in 0..ns + n {
-                y[i] = v[i] + beta * y[i];
-            }
-            let yv = &mut y[ns + n..];
-            yv.iter_mut().for_each(|x| *x *= beta);
-            system.mass.mul_vec_add(1.0, &v[ns + n..], yv);
-        })
-        .init(|_p: &[f64], _t: f64, y: &mut [f64]| y.fill(0.0), nstates)
-        .build();
+        .build_from_eqn(equations);
     let mut problem = problem.map_err(|e| diffsol_error(0.0, 0, e))?;
     problem.ode_options.max_number_timesteps = MAX_ADAPTIVE_STEPS;
     let t_end = steps as f64 * dt;
@@ -180,12 +151,13 @@ pub fn integrate_adaptive(
         .collect();
     breaks.dedup();
     breaks.push(t_end);
-    segment.set((
-        0.0,
-        record.value_right(0.0),
-        breaks[0],
-        record.value_left(breaks[0]),
-    ));
+    let segment = |start_s: f64, end_s: f64| InputSegment {
+        start_s,
+        start_value: record.value_right(start_s),
+        end_s,
+        end_value: record.value_left(end_s),
+    };
+    problem.eqn.set_segment(segment(0.0, breaks[0]));
     let mut solver = problem
         .esdirk34::<FaerSparseLU<f64>>()
         .map_err(|e| diffsol_error(0.0, 0, e))?;
@@ -206,9 +178,7 @@ pub fn integrate_adaptive(
     let mut internal_steps = 0;
     let mut start = 0.0;
     for &b in &breaks {
-        let sa = record.value_right(start);
-        let sb = record.value_left(b);
-        segment.set((start, sa, b, sb));
+        problem.eqn.set_segment(segment(start, b));
         solver
             .set_stop_time(b)
             .map_err(|e| diffsol_error(start, next_k, e))?;

@@ -12,13 +12,16 @@
 //!
 //! The adaptive reference, [`adaptive`] (diffsol's ESDIRK34), chooses its own steps, stops at
 //! every sample of the input record and interpolates onto the grid: it keeps its own loop and
-//! does not implement the trait.
+//! does not implement the trait. It is given the first-order form with its sparse operators,
+//! [`first_order`].
 
 pub mod adaptive;
 pub mod drive;
+pub mod first_order;
 pub mod modal_stepper;
 pub mod newmark;
 pub mod stepper;
 
 pub use drive::drive;
+pub use first_order::FirstOrderEquations;
 pub use stepper::FixedStepper;

@@ -46,7 +46,7 @@ fn fe_follows_a_base_acceleration_record() {
         .respond(&excitation, dt, steps, PulseEvaluation::Recursion)
         .unwrap();
     assert!(fe.y1.is_none(), "no axle with a base-motion input");
-    let c = compare(&cf.tip_rel, &fe.tip_rel);
+    let c = compare(&cf.tip_rel, &fe.tip_rel).unwrap();
     println!("base motion: {c:?}");
     assert!(c.max_abs_diff_over_peak <= MAX_DIFF_OVER_PEAK, "{c:?}");
 }

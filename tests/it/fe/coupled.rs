@@ -89,8 +89,8 @@ fn check_limit(model: &Model, root_mass: f64) {
     let fe = coupled(model, Solver::Newmark, DURATION);
     let y1: Vec<f64> = exact.iter().map(|y| y[0]).collect();
     let y2: Vec<f64> = exact.iter().map(|y| y[1]).collect();
-    let c1 = compare(&y1, fe.y1.as_ref().unwrap());
-    let c2 = compare(&y2, &fe.y2);
+    let c1 = compare(&y1, fe.y1.as_ref().unwrap()).unwrap();
+    let c2 = compare(&y2, &fe.y2).unwrap();
     println!("root mass {root_mass}: y1 {c1:?}, y2 {c2:?}");
     assert!(c1.max_abs_diff_over_peak <= LIMIT_TOLERANCE, "y1: {c1:?}");
     assert!(c2.max_abs_diff_over_peak <= LIMIT_TOLERANCE, "y2: {c2:?}");
@@ -118,7 +118,7 @@ fn coupled_newmark_matches_diffsol() {
     let model = load_model(None).unwrap();
     let newmark = coupled(&model, Solver::Newmark, REFERENCE_DURATION);
     let reference = coupled(&model, Solver::diffsol(), REFERENCE_DURATION);
-    let c = compare(&reference.tip_abs, &newmark.tip_abs);
+    let c = compare(&reference.tip_abs, &newmark.tip_abs).unwrap();
     println!("coupled Newmark vs diffsol: {c:?}");
     assert!(c.max_abs_diff_over_peak <= REFERENCE_TOLERANCE, "{c:?}");
 }

@@ -37,10 +37,10 @@ fn newmark_matches_diffsol() {
     };
     let newmark = run(Solver::Newmark);
     let reference = run(Solver::diffsol());
-    let c = compare(&reference.tip_abs, &newmark.tip_abs);
+    let c = compare(&reference.tip_abs, &newmark.tip_abs).unwrap();
     println!("Newmark vs diffsol: {c:?}");
     assert!(c.max_abs_diff_over_peak <= MAX_DIFF_OVER_PEAK, "{c:?}");
     // the reference's own suspension stage agrees with the exact cascade
-    let y2 = compare(&cf.y2, &reference.y2);
+    let y2 = compare(&cf.y2, &reference.y2).unwrap();
     assert!(y2.max_abs_diff_over_peak <= MAX_DIFF_OVER_PEAK, "{y2:?}");
 }

@@ -45,7 +45,7 @@ fn one_way_fe_matches_the_closed_form_series() {
         let cf = Cascade::new(params)
             .respond(&excitation, dt, steps, PulseEvaluation::Recursion)
             .unwrap();
-        let c = compare(&cf.tip_abs, &fe.tip_abs);
+        let c = compare(&cf.tip_abs, &fe.tip_abs).unwrap();
         println!("{speed_kmh} km/h: {c:?}");
         assert!(c.correlation >= MIN_CORRELATION, "{speed_kmh} km/h: {c:?}");
         assert!(

@@ -12,7 +12,6 @@ use super::plot::{LinePlot, Series};
 use super::studies::SPEEDS_KMH;
 use super::Section;
 use crate::error::Error;
-use crate::metrics::agreement;
 use crate::model::Model;
 use crate::multibody::{BlockSide, DriveResult, Sample};
 
@@ -138,17 +137,18 @@ pub fn multibody(model: &Model, drives: &mut Drives) -> Result<Section, Error> {
 
     // modal booms against full FE
     let (modal, full) = (get(fe_check), get(fe_check.full_fe()));
-    let diff = |f: fn(&Sample) -> f64| {
-        agreement(&column(full, f), &column(modal, f)).max_abs_diff_over_peak
+    let diff = |f: fn(&Sample) -> f64| -> Result<String, Error> {
+        let a = super::verification::agreement_of(&column(full, f), &column(modal, f))?;
+        Ok(a.max_abs_diff_over_peak.map_or("undefined".into(), sci))
     };
     md += &format!(
         "Modal booms against full FE ({} elements per boom) on the block under the left \
          track at {PLOT_SPEED_KMH} km/h: max |difference| / peak {} (left tip), {} (right \
          tip), {} (roll); the modal booms stand for the FE booms below.\n\n",
         full.summary.layout.booms.elements,
-        sci(diff(|s| s.tip_abs[0])),
-        sci(diff(|s| s.tip_abs[1])),
-        sci(diff(|s| s.roll)),
+        diff(|s| s.tip_abs[0])?,
+        diff(|s| s.tip_abs[1])?,
+        diff(|s| s.roll)?,
     );
 
     // block table

@@ -12,19 +12,23 @@
 //!
 //! The adaptive reference, `adaptive` (diffsol's ESDIRK34), chooses its own steps, stops at
 //! every sample of the input record and interpolates onto the grid: it keeps its own loop and
-//! does not implement the trait.
+//! does not implement the trait. It is given the first-order form with its sparse operators,
+//! `first_order`.
 
 pub(crate) mod adaptive;
 pub(crate) mod drive;
+pub(crate) mod first_order;
 pub(crate) mod modal_stepper;
 pub(crate) mod newmark;
 pub(crate) mod stepper;
 
 pub use adaptive::{
-    integrate_adaptive, probe_bytes, AdaptiveDrive, AdaptiveResponse, ADAPTIVE_MEMORY_BUDGET_BYTES,
-    MAX_ADAPTIVE_STEPS, REFERENCE_ATOL, REFERENCE_RTOL,
+    integrate_adaptive, sparse_reference_bytes, AdaptiveDrive, AdaptiveResponse,
+    ADAPTIVE_MEMORY_BUDGET_BYTES, BYTES_PER_STATE, BYTES_PER_STORED_ENTRY, MAX_ADAPTIVE_STEPS,
+    REFERENCE_ATOL, REFERENCE_RTOL,
 };
 pub use drive::drive;
+pub use first_order::FirstOrderEquations;
 pub use modal_stepper::{integrate_modal, retained_modes, ModalStepper, MODAL_TIP_RESIDUAL};
 pub use newmark::{
     integrate as integrate_newmark, NewmarkParameters, NewmarkStepper, DEFAULT_HHT_ALPHA,

@@ -4,7 +4,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 
-use boomdyn::deposit::one_d::{closed_form_motion, ClosedFormSource};
+use boomdyn::deposit::{closed_form_motion, ClosedFormSource};
 use boomdyn::deposit::{compute_deposit, DepositSettings};
 use boomdyn::model::{load_model, KMH_TO_M_PER_S};
 

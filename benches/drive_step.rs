@@ -8,10 +8,10 @@
 use criterion::{criterion_group, Criterion};
 
 use boomdyn::model::load_model;
-use boomdyn::multibody::drive::{block_road, run_drive, DriveOptions, DEFAULT_BOOM_MODES};
-use boomdyn::multibody::road::BlockSide;
-use boomdyn::multibody::world::DriveWorld;
+use boomdyn::multibody::BlockSide;
+use boomdyn::multibody::DriveWorld;
 use boomdyn::multibody::Layout;
+use boomdyn::multibody::{block_road, run_drive, DriveOptions, DEFAULT_BOOM_MODES};
 
 const CASES: [(&str, Option<usize>); 2] = [("fe40", None), ("modal8", Some(DEFAULT_BOOM_MODES))];
 

@@ -1031,21 +1031,19 @@ impl DepositArgs {
                 field,
                 value,
                 rule,
-            } if source_name == boomdyn::deposit::settings::SETTINGS_SOURCE => {
-                InputError::Invalid {
-                    source_name: "command line".into(),
-                    field: flag_of(&field),
-                    value,
-                    rule,
-                }
-            }
+            } if source_name == boomdyn::deposit::SETTINGS_SOURCE => InputError::Invalid {
+                source_name: "command line".into(),
+                field: flag_of(&field),
+                value,
+                rule,
+            },
             other => other,
         };
         settings.validate().map_err(with_flag)?;
         let source = match (&self.from, self.source) {
             (Some(dir), _) => MotionSource::DriveFolder(dir.clone()),
             (None, DepositSourceArg::Drive) => {
-                let spacing = boomdyn::multibody::drive::NOZZLE_SPACING_M;
+                let spacing = boomdyn::multibody::NOZZLE_SPACING_M;
                 if self.nozzle_spacing != spacing {
                     return Err(InputError::invalid(
                         "command line",
@@ -1069,7 +1067,7 @@ impl DepositArgs {
             }
             (None, DepositSourceArg::Run) => {
                 let model = boomdyn::model::load_model(self.sim.model.as_deref())?;
-                let mut s = boomdyn::deposit::one_d::ClosedFormSource::defaults(&model);
+                let mut s = boomdyn::deposit::ClosedFormSource::defaults(&model);
                 s.speed_m_s = self.sim.speed * KMH_TO_M_PER_S;
                 s.dt_s = self.sim.dt;
                 s.duration_s = self.sim.duration;
@@ -1257,14 +1255,14 @@ impl DriveSimArgs {
         &self,
     ) -> Result<
         (
-            boomdyn::multibody::drive::DriveOptions,
-            boomdyn::multibody::drive::TerrainChoice,
+            boomdyn::multibody::DriveOptions,
+            boomdyn::multibody::TerrainChoice,
         ),
         InputError,
     > {
-        use boomdyn::multibody::drive::{DriveOptions, TerrainChoice};
-        use boomdyn::multibody::road::{BlockSide, ContactModel};
-        use boomdyn::multibody::world::BoomCoupling;
+        use boomdyn::multibody::BoomCoupling;
+        use boomdyn::multibody::{BlockSide, ContactModel};
+        use boomdyn::multibody::{DriveOptions, TerrainChoice};
         let mut o = DriveOptions::defaults();
         o.world.speed = ForwardSpeed::from_km_h("command line", "--speed", self.speed)?;
         o.world.dt = self.dt;

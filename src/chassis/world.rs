@@ -106,7 +106,7 @@ impl ChassisWorld {
 
     /// Builds the world with the tyre model `tyre`, at its static equilibrium (the point
     /// tyre's deflection `load / k`; the radial springs' own, which differs from it by their
-    /// discretisation error, see [`super::radial`]).
+    /// discretisation error, see `super::radial`).
     pub fn with_tyre(
         model: &Model,
         options: &WorldOptions,

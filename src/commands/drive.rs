@@ -6,12 +6,12 @@ use boomdyn::Error;
 
 /// Runs the command.
 pub fn execute(args: &DriveArgs) -> Result<(), Error> {
-    use boomdyn::multibody::{drive, files, Layout};
+    use boomdyn::multibody::{self, Layout};
     use std::io::IsTerminal;
     let model = boomdyn::model::load_model(args.model.as_deref())?;
     let (options, terrain) = args.request()?;
     let layout = Layout::from_model(&model, &options.layout)?;
-    let (road, name) = drive::build_road(&model, &layout, &terrain, &options)?;
+    let (road, name) = multibody::build_road(&model, &layout, &terrain, &options)?;
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = indicatif::ProgressBar::new(1);
         b.set_style(
@@ -28,38 +28,39 @@ pub fn execute(args: &DriveArgs) -> Result<(), Error> {
     };
     let result = if args.solver == crate::cli::DriveSolverArg::Linear {
         let edges = match &terrain {
-            drive::TerrainChoice::Block(_) => {
+            multibody::TerrainChoice::Block(_) => {
                 let b =
-                    drive::block_road(&model, &layout, boomdyn::multibody::road::BlockSide::Both)?;
+                    multibody::block_road(&model, &layout, boomdyn::multibody::BlockSide::Both)?;
                 vec![b.leading_edge, b.leading_edge + b.length]
             }
             _ => Vec::new(),
         };
-        drive::run_linear(&model, &layout, road.as_ref(), &edges, &name, &options)?
+        multibody::run_linear(&model, &layout, road.as_ref(), &edges, &name, &options)?
     } else {
-        drive::run_layout(&model, &layout, road, &name, &options, &mut progress)?
+        multibody::run_layout(&model, &layout, road, &name, &options, &mut progress)?
     };
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    let json = files::summary_json(&result);
+    let json = multibody::summary_json(&result);
     if let Some(dir) = &args.out {
         boomdyn::output::write_outputs(
             dir,
             &[
-                ("drive.csv", files::drive_csv(&result)),
+                ("drive.csv", multibody::drive_csv(&result)),
                 ("summary.json", json.clone().into_bytes()),
             ]
             .into_iter()
             .chain(
-                (!result.nozzle_y.is_empty()).then(|| ("nozzles.csv", files::nozzles_csv(&result))),
+                (!result.nozzle_y.is_empty())
+                    .then(|| ("nozzles.csv", multibody::nozzles_csv(&result))),
             )
             .collect::<Vec<_>>(),
         )?;
     }
     match args.format {
         Format::Json => println!("{json}"),
-        Format::Text => print!("{}", files::summary_text(&result)),
+        Format::Text => print!("{}", multibody::summary_text(&result)),
     }
     Ok(())
 }

@@ -76,7 +76,7 @@ fn heights_at(
 
 /// Lays the deposit of `motion` on a grid of `rows` rows of `dx_m` and `cols` cells of
 /// `dy_m` from `y0_m`. `flow_l_per_s` is one nozzle's flow; with `fan_tilt` each fan leans
-/// with the boom's slope ([`super::tilt`]; the caller has checked its footprint).
+/// with the boom's slope (`super::tilt`; the caller has checked its footprint).
 #[allow(clippy::too_many_arguments)]
 pub fn lay_deposit(
     motion: &NozzleMotion,

@@ -12,48 +12,49 @@
 //! equilibrium, up positive). The seed paper (Yan et al. 2021) gives the boom motion that
 //! feeds `d_n`: its eq. (9)-(48) shape `y2 + sum_i X_i q_i` for the 1-D source.
 //!
-//! Data flow: [`settings`] (validated options) and [`pattern`] / [`measured_pattern`] (the
-//! law `f`) -> [`motion`] (positions, times, displacement histories; from [`from_dir`]'s
-//! `nozzles.csv`, [`drive_source`]'s in-process drive or [`one_d`]'s closed form; one part
-//! of it by [`components`]) -> [`field`] (the deposit grid) -> [`treated`]
-//! (the area the figures are taken over) -> [`metrics`] (CV, dose ratio, shares) and
-//! [`ground`] (nozzles touching the ground) -> [`compute`] (the entry point) -> [`summary`].
+//! Data flow: `settings` (validated options) and `pattern` / `measured_pattern` (the
+//! law `f`) -> `motion` (positions, times, displacement histories; from `from_dir`'s
+//! `nozzles.csv`, `drive_source`'s in-process drive or `one_d`'s closed form; one part
+//! of it by `components`) -> `field` (the deposit grid) -> `treated`
+//! (the area the figures are taken over) -> `metrics` (CV, dose ratio, shares) and
+//! `ground` (nozzles touching the ground) -> `compute` (the entry point) -> `summary`.
 //!
-//! Optional: the tilt of each fan with the boom's slope ([`tilt`], `--fan-tilt`; a
+//! Optional: the tilt of each fan with the boom's slope (`tilt`, `--fan-tilt`; a
 //! second-order refinement that PHYSICS.md leaves optional). Not modelled: drift, droplet
 //! flight time, the speed's variation.
 
-pub mod components;
-pub mod compute;
-pub mod drive_source;
-pub mod field;
-pub mod from_dir;
-pub mod ground;
-pub mod layout;
-pub mod measured_pattern;
-pub mod metrics;
-pub mod motion;
-pub mod one_d;
-pub mod pattern;
-pub mod request;
-pub mod settings;
-pub mod summary;
-pub mod tilt;
-pub mod treated;
+pub(crate) mod components;
+pub(crate) mod compute;
+pub(crate) mod drive_source;
+pub(crate) mod field;
+pub(crate) mod from_dir;
+pub(crate) mod ground;
+pub(crate) mod layout;
+pub(crate) mod measured_pattern;
+pub(crate) mod metrics;
+pub(crate) mod motion;
+pub(crate) mod one_d;
+pub(crate) mod pattern;
+pub(crate) mod request;
+pub(crate) mod settings;
+pub(crate) mod summary;
+pub(crate) mod tilt;
+pub(crate) mod treated;
 
-pub use components::{MotionComponent, MotionParts};
-pub use compute::{compute_deposit, Deposit};
-pub use drive_source::{drive_parts, run_drive_source, DriveSolverChoice, DriveSource};
-pub use field::DepositField;
-pub use ground::GroundContact;
-pub use layout::nozzle_lattice;
-pub use measured_pattern::MeasuredPattern;
-pub use metrics::{DepositMetrics, Spread};
-pub use motion::NozzleMotion;
-pub use pattern::FanPattern;
-pub use request::{
-    deposit_of_parts, load_motion_parts, run_deposit, DepositOutcome, DepositRequest, MotionSource,
-};
-pub use settings::{DepositSettings, PatternChoice};
-pub use summary::DepositSummary;
-pub use treated::TreatedArea;
+pub use components::*;
+pub use compute::*;
+pub use drive_source::*;
+pub use field::*;
+pub use from_dir::*;
+pub use ground::*;
+pub use layout::*;
+pub use measured_pattern::*;
+pub use metrics::*;
+pub use motion::*;
+pub use one_d::*;
+pub use pattern::*;
+pub use request::*;
+pub use settings::*;
+pub use summary::*;
+pub use tilt::*;
+pub use treated::*;

@@ -36,7 +36,7 @@ pub struct DepositSettings {
     /// Requested grid cell size, m (default 0.01). Rows are this long; across the track the
     /// cell is the largest `spacing / k` (k integer) not above it, so cells tile each swath.
     pub grid_m: f64,
-    /// Tilt each fan with the boom's slope at its nozzle ([`super::tilt`]; default off).
+    /// Tilt each fan with the boom's slope at its nozzle (`super::tilt`; default off).
     pub fan_tilt: bool,
 }
 

@@ -344,7 +344,7 @@ pub fn summarize(
     }
 }
 
-/// The linear reference ([`super::linear`]) on the same grid: point contact only; the nozzle
+/// The linear reference (`super::linear`) on the same grid: point contact only; the nozzle
 /// heights are its outputs at the nozzles (rigid frame motion plus the Hermite deflection).
 pub fn run_linear(
     model: &Model,

@@ -2,24 +2,25 @@
 //! model"): the chassis on four tyres, the boom frame on its suspension and both FE booms,
 //! acting on each other.
 //!
-//! - [`layout`]: the resolved model (masses, centres of mass, inertias, hubs, springs, booms).
+//! - `layout`: the resolved model (masses, centres of mass, inertias, hubs, springs, booms).
 
-pub mod layout;
-pub mod linear;
+pub(crate) mod layout;
+pub(crate) mod linear;
 
-pub use layout::{BodyLayout, BoomsLayout, FrameLayout, Layout, LayoutOptions, WheelLayout};
-pub mod boom;
-pub mod chain;
-pub mod drive;
-pub mod files;
-pub mod road;
-pub mod world;
+pub(crate) mod boom;
+pub(crate) mod chain;
+pub(crate) mod drive;
+pub(crate) mod files;
+pub(crate) mod road;
+pub(crate) mod world;
+
+pub use boom::*;
+pub use layout::*;
+pub use linear::*;
+
+pub use drive::*;
+pub use files::*;
+pub use road::*;
+pub use world::*;
 
 // the drives the validation report runs in-process (report/drives.rs)
-pub use drive::{
-    build_road, run_layout, DriveOptions, DriveResult, TerrainChoice, BLOCK_LEADING_EDGE_M,
-    ISO_FADE_IN_M, NOZZLE_SPACING_M,
-};
-pub use files::{nozzles_csv, summary_json};
-pub use road::{BlockSide, ContactModel};
-pub use world::{BoomCoupling, Sample};

@@ -400,7 +400,7 @@ impl DriveWorld {
     }
 
     /// rapier's own mass matrix of the chain at the current state (the check of
-    /// [`Chain::mass_matrix`]; slow).
+    /// `Chain::mass_matrix`; slow).
     pub fn rapier_mass_matrix(&mut self) -> super::chain::GenMatrix {
         self.chain.rapier_mass_matrix()
     }

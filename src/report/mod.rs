@@ -4,16 +4,27 @@
 //! can write them and a test can compare them with the committed copies. Behind the `report`
 //! feature (default on): it is the only user of plotters.
 
-pub mod cases;
-pub mod claims;
-pub mod deposit;
-pub mod drives;
-pub mod markdown;
-pub mod multibody;
-pub mod plot;
-pub mod studies;
-pub mod tyre;
-pub mod verification;
+pub(crate) mod cases;
+pub(crate) mod claims;
+pub(crate) mod deposit;
+pub(crate) mod drives;
+pub(crate) mod markdown;
+pub(crate) mod multibody;
+pub(crate) mod plot;
+pub(crate) mod studies;
+pub(crate) mod tyre;
+pub(crate) mod verification;
+
+pub use cases::*;
+pub use claims::*;
+pub use deposit::*;
+pub use drives::*;
+pub use markdown::*;
+pub use multibody::*;
+pub use plot::*;
+pub use studies::*;
+pub use tyre::tyre_uncertainty;
+pub use verification::*;
 
 use crate::error::Error;
 use crate::model::Model;

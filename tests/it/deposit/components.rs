@@ -3,14 +3,14 @@
 //! vanishes on the rigid centre section (exactly for the linear model, to second order in the
 //! angles for rapier's exact rigid pose).
 
-use boomdyn::deposit::one_d::{closed_form_parts, ClosedFormSource};
+use boomdyn::deposit::{closed_form_parts, ClosedFormSource};
 use boomdyn::deposit::{
     deposit_of_parts, drive_parts, run_drive_source, DepositSettings, DriveSolverChoice,
     DriveSource, MotionComponent, MotionParts,
 };
 use boomdyn::model::{load_model, KMH_TO_M_PER_S};
-use boomdyn::multibody::drive::{DriveOptions, DriveResult, TerrainChoice};
-use boomdyn::multibody::road::{BlockSide, ContactModel};
+use boomdyn::multibody::{BlockSide, ContactModel};
+use boomdyn::multibody::{DriveOptions, DriveResult, TerrainChoice};
 
 /// The parts are sums of the same doubles in another order: rounding of ~1e-16 x 0.1 m.
 const SUM_TOLERANCE_M: f64 = 1e-12;

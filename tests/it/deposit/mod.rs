@@ -13,7 +13,7 @@ mod in_process;
 use std::path::Path;
 use std::process::{Command, Output};
 
-use boomdyn::deposit::one_d::{closed_form_motion, ClosedFormSource};
+use boomdyn::deposit::{closed_form_motion, ClosedFormSource};
 use boomdyn::deposit::{
     compute_deposit, nozzle_lattice, DepositSettings, NozzleMotion, PatternChoice,
 };

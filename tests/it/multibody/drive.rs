@@ -5,12 +5,10 @@
 use std::process::Command;
 
 use boomdyn::model::load_model;
-use boomdyn::multibody::drive::{
-    block_road, run_drive, DriveOptions, DriveResult, DEFAULT_BOOM_MODES,
-};
-use boomdyn::multibody::road::{BlockSide, FlatRoad, RoadProfile};
-use boomdyn::multibody::world::DriveWorld;
+use boomdyn::multibody::DriveWorld;
 use boomdyn::multibody::Layout;
+use boomdyn::multibody::{block_road, run_drive, DriveOptions, DriveResult, DEFAULT_BOOM_MODES};
+use boomdyn::multibody::{BlockSide, FlatRoad, RoadProfile};
 
 fn drive(road: Box<dyn RoadProfile>, options: &DriveOptions) -> DriveResult {
     let model = load_model(None).unwrap();
@@ -284,7 +282,7 @@ fn cli_writes_the_three_files_with_their_columns() {
     );
     let csv = std::fs::read_to_string(out.join("drive.csv")).unwrap();
     let header = csv.lines().next().unwrap();
-    assert_eq!(header, boomdyn::multibody::files::DRIVE_COLUMNS.join(","));
+    assert_eq!(header, boomdyn::multibody::DRIVE_COLUMNS.join(","));
     assert_eq!(csv.lines().count(), 1 + 501);
     let nozzles = std::fs::read_to_string(out.join("nozzles.csv")).unwrap();
     let h = nozzles.lines().next().unwrap();
@@ -367,11 +365,11 @@ fn cli_bad_input_exits_2_and_writes_nothing() {
 }
 
 fn linear_vs_rapier(height: f64, substeps: usize, modes: Option<usize>) -> [f64; 3] {
-    use boomdyn::multibody::road::HalfSineBump;
+    use boomdyn::multibody::HalfSineBump;
     let model = load_model(None).unwrap();
     let mut o = DriveOptions::defaults();
     o.world.speed = crate::support::mps(6.0 / 3.6);
-    o.world.contact = boomdyn::multibody::road::ContactModel::Point;
+    o.world.contact = boomdyn::multibody::ContactModel::Point;
     o.substeps = substeps;
     o.duration = 4.0;
     o.layout.boom_modes = modes;
@@ -384,9 +382,8 @@ fn linear_vs_rapier(height: f64, substeps: usize, modes: Option<usize>) -> [f64;
     };
     let rapier = run_drive(&model, Box::new(bump), "bump", &o, |_, _| {}).unwrap();
     let lin =
-        boomdyn::multibody::drive::run_linear(&model, &layout, &bump, &[0.5, 1.5], "bump", &o)
-            .unwrap();
-    let series: [fn(&boomdyn::multibody::world::Sample) -> f64; 3] =
+        boomdyn::multibody::run_linear(&model, &layout, &bump, &[0.5, 1.5], "bump", &o).unwrap();
+    let series: [fn(&boomdyn::multibody::Sample) -> f64; 3] =
         [|s| s.tip_abs[0], |s| s.tip_abs[1], |s| s.roll];
     series.map(|f| {
         let scale = peak(lin.samples.iter().map(f));

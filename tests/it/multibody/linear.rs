@@ -14,11 +14,11 @@ use std::path::Path;
 use boomdyn::excitation::PiecewiseLinear;
 use boomdyn::metrics::welch_psd;
 use boomdyn::model::Model;
-use boomdyn::multibody::linear::{LinearModel, HEAVE};
-use boomdyn::multibody::road::ContactModel;
-use boomdyn::multibody::road::{HalfSineBump, RoadProfile};
-use boomdyn::multibody::world::{BoomCoupling, DriveWorld, Sample, WorldOptions};
+use boomdyn::multibody::ContactModel;
+use boomdyn::multibody::{BoomCoupling, DriveWorld, Sample, WorldOptions};
+use boomdyn::multibody::{HalfSineBump, RoadProfile};
 use boomdyn::multibody::{Layout, LayoutOptions};
+use boomdyn::multibody::{LinearModel, HEAVE};
 use boomdyn::terrain::{
     parse_profile_csv, Iso8608Class, Iso8608Profile, Road, RoadFeature, Side, Track,
 };

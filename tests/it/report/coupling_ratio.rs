@@ -15,7 +15,7 @@ use boomdyn::closed_form::{cantilever_modes, Cascade, CascadeParameters, PulseEv
 use boomdyn::excitation::{Excitation, RectangularPulse};
 use boomdyn::lti::LinearSystem;
 use boomdyn::model::{load_model, KMH_TO_M_PER_S};
-use boomdyn::report::verification::coupled_and_one_way_with_booms;
+use boomdyn::report::coupled_and_one_way_with_booms;
 use nalgebra::{DMatrix, DVector};
 
 /// Modes of the exact references (with 10 modes the one-way FE matches the series to 1.4e-5
@@ -122,7 +122,7 @@ fn exact_ratio(root_mass: f64) -> f64 {
 fn check(root_mass: f64) {
     let model = load_model(None).unwrap();
     let (one, two) = coupled_and_one_way_with_booms(&model, root_mass).unwrap();
-    let peak = |m: &boomdyn::report::cases::TipMetrics| m.up.0.max(-m.down.0);
+    let peak = |m: &boomdyn::report::TipMetrics| m.up.0.max(-m.down.0);
     let fe = peak(&two) / peak(&one);
     let exact = exact_ratio(root_mass);
     println!("m2 = {root_mass} kg: FE ratio {fe:.5}, exact {exact:.5}");

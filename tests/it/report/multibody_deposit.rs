@@ -4,8 +4,8 @@
 
 use boomdyn::deposit::{compute_deposit, run_deposit, DepositRequest, MotionSource};
 use boomdyn::multibody::{nozzles_csv, summary_json, BlockSide};
-use boomdyn::report::deposit::{nozzle_motion, settings};
-use boomdyn::report::drives::{change_phrase, rms_from, run_case, DriveCase};
+use boomdyn::report::{change_phrase, rms_from, run_case, DriveCase};
+use boomdyn::report::{nozzle_motion, settings};
 
 /// `nozzles.csv` keeps 10 significant digits: the deposit figures read back from it differ
 /// from the in-memory ones by rounding of that order.

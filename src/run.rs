@@ -264,15 +264,7 @@ pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
              driven by the axle force only (use the closed-form method)",
         ));
     }
-    let max_elements = crate::fe::boom::MAX_ELEMENTS;
-    if !(1..=max_elements).contains(&request.fe.elements) {
-        return Err(InputError::invalid(
-            src,
-            "elements",
-            request.fe.elements,
-            format!("the number of elements must be between 1 and {max_elements}"),
-        ));
-    }
+    crate::fe::check_elements(src, "elements", request.fe.elements)?;
     if let crate::fe::Solver::Hht { alpha } = request.fe.solver {
         crate::fe::NewmarkParameters::hht(alpha)?;
     }

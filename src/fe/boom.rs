@@ -14,6 +14,25 @@ use crate::error::{Error, NumericalError};
 /// DOFs, a few MB per matrix, about 0.2 ms per step).
 pub const MAX_ELEMENTS: usize = 10_000;
 
+/// The one rule for an element count (every entry point uses it): `1..=`[`MAX_ELEMENTS`];
+/// `source` and `field` name where the count came from.
+pub fn check_elements(
+    source: &str,
+    field: &str,
+    elements: usize,
+) -> Result<usize, crate::InputError> {
+    if (1..=MAX_ELEMENTS).contains(&elements) {
+        Ok(elements)
+    } else {
+        Err(crate::InputError::invalid(
+            source,
+            field,
+            elements,
+            format!("the number of elements must be between 1 and {MAX_ELEMENTS}"),
+        ))
+    }
+}
+
 /// Modes solved at least (the report's and the Rayleigh fit's: fitting modes must lie among
 /// them); [`DampedBoom::with_modes`] asks for more.
 pub const LARGE_MESH_MODES: usize = 24;
@@ -68,15 +87,7 @@ impl DampedBoom {
         count: usize,
         cover_angular_frequency: f64,
     ) -> Result<Self, Error> {
-        if mesh.elements < 1 || mesh.elements > MAX_ELEMENTS {
-            return Err(crate::InputError::invalid(
-                crate::error::REQUEST,
-                "elements",
-                mesh.elements,
-                format!("the number of elements must be between 1 and {MAX_ELEMENTS}"),
-            )
-            .into());
-        }
+        check_elements(crate::error::REQUEST, "elements", mesh.elements)?;
         let beam = mesh.assemble();
         let modes = match damping_model {
             DampingModel::Modal if beam.mass.order() <= DENSE_MODAL_MAX_DOFS => beam_modes(&beam)?,

@@ -36,18 +36,7 @@ pub fn frequency_table(
     mass_kind: MassKind,
     count: usize,
 ) -> Result<FrequencyTable, Error> {
-    if !(1..=super::boom::MAX_ELEMENTS).contains(&elements) {
-        return Err(InputError::invalid(
-            crate::error::REQUEST,
-            "elements",
-            elements,
-            format!(
-                "the number of elements must be between 1 and {}",
-                super::boom::MAX_ELEMENTS
-            ),
-        )
-        .into());
-    }
+    super::boom::check_elements(crate::error::REQUEST, "elements", elements)?;
     let max = (2 * elements).min(crate::model::MAX_MODES);
     if count < 1 || count > max {
         return Err(InputError::invalid(

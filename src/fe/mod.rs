@@ -34,7 +34,7 @@ pub(crate) mod system;
 
 pub(crate) use integrate::{adaptive, modal_stepper, newmark};
 
-pub use boom::{DampedBoom, ModeDamping, LARGE_MESH_MODES, MAX_ELEMENTS};
+pub use boom::{check_elements, DampedBoom, ModeDamping, LARGE_MESH_MODES, MAX_ELEMENTS};
 pub use coupled::{coupled_axle_mass, coupled_system, CoupledLayout};
 pub use damping::{DampingModel, Rayleigh};
 pub use eigen::{solve_modes, ModalBasis};

@@ -232,18 +232,7 @@ impl Layout {
             )
             .into());
         }
-        if options.elements < 1 || options.elements > crate::fe::boom::MAX_ELEMENTS {
-            return Err(InputError::invalid(
-                crate::error::REQUEST,
-                "elements",
-                options.elements,
-                format!(
-                    "the number of elements must be between 1 and {}",
-                    crate::fe::boom::MAX_ELEMENTS
-                ),
-            )
-            .into());
-        }
+        crate::fe::check_elements(crate::error::REQUEST, "elements", options.elements)?;
         if let Some(n) = options.boom_modes {
             if n < 1 || n > 2 * options.elements {
                 return Err(InputError::invalid(

@@ -414,16 +414,8 @@ impl SweepFile {
                 ));
             }
         }
-        let max_elements = crate::fe::boom::MAX_ELEMENTS;
         for (i, &n) in self.elements.iter().enumerate() {
-            if !(1..=max_elements).contains(&n) {
-                return Err(InputError::invalid(
-                    source,
-                    format!("elements[{i}]"),
-                    n,
-                    format!("the number of elements must be between 1 and {max_elements}"),
-                ));
-            }
+            crate::fe::check_elements(source, &format!("elements[{i}]"), n)?;
         }
         let drive = if family == MethodFamily::Drive {
             let own = [crate::multibody::LayoutOptions::default().elements];

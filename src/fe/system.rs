@@ -53,15 +53,18 @@ impl SampledInput {
     /// A piecewise-linear record sampled at `k dt` (left and right limits at each sample).
     pub fn from_record(record: &PiecewiseLinear, dt: f64, steps: usize) -> Self {
         let t = |k: usize| k as f64 * dt;
-        // snap record jumps that sit on the grid up to rounding (pulse edges at t0 = k dt)
+        // snap record jumps that sit on the grid up to rounding (pulse edges at t0 = k dt): the
+        // first record time within the tolerance of `k dt`, found by bisection (the times do
+        // not decrease), so sampling is O(steps log samples), not O(steps x samples)
+        let times = record.times();
+        let tol = 1e-9 * dt;
         let snap = |k: usize| {
             let tk = t(k);
-            record
-                .times()
-                .iter()
-                .find(|&&r| (r - tk).abs() <= 1e-9 * dt)
-                .copied()
-                .unwrap_or(tk)
+            let i = times.partition_point(|&r| r - tk < -tol);
+            match times.get(i) {
+                Some(&r) if (r - tk).abs() <= tol => r,
+                _ => tk,
+            }
         };
         Self {
             dt,

@@ -16,4 +16,5 @@ mod newmark_energy;
 mod one_way;
 mod peer_problem;
 mod peers;
+mod sampled_input;
 mod static_deflection;

@@ -6,12 +6,10 @@ use boomdyn::Error;
 
 /// Runs the command.
 pub fn execute(args: &DriveArgs) -> Result<(), Error> {
-    use boomdyn::multibody::{self, Layout};
+    use boomdyn::multibody;
     use std::io::IsTerminal;
     let model = boomdyn::model::load_model(args.model.as_deref())?;
     let (options, terrain) = args.request()?;
-    let layout = Layout::from_model(&model, &options.layout)?;
-    let (road, name) = multibody::build_road(&model, &layout, &terrain, &options)?;
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = indicatif::ProgressBar::new(1);
         b.set_style(
@@ -26,19 +24,11 @@ pub fn execute(args: &DriveArgs) -> Result<(), Error> {
             b.set_position(k as u64);
         }
     };
-    let result = if args.solver == crate::cli::DriveSolverArg::Linear {
-        let edges = match &terrain {
-            multibody::TerrainChoice::Block(_) => {
-                let b =
-                    multibody::block_road(&model, &layout, boomdyn::multibody::BlockSide::Both)?;
-                vec![b.leading_edge, b.leading_edge + b.length]
-            }
-            _ => Vec::new(),
-        };
-        multibody::run_linear(&model, &layout, road.as_ref(), &edges, &name, &options)?
-    } else {
-        multibody::run_layout(&model, &layout, road, &name, &options, &mut progress)?
+    let solver = match args.solver {
+        crate::cli::DriveSolverArg::Rapier => multibody::DriveSolver::Rapier,
+        crate::cli::DriveSolverArg::Linear => multibody::DriveSolver::Linear,
     };
+    let result = multibody::run_terrain(&model, &terrain, &options, solver, &mut progress)?;
     if let Some(b) = &bar {
         b.finish_and_clear();
     }

@@ -1,29 +1,21 @@
 //! The drive source: `boomdyn drive`'s flexible multibody model ([`crate::multibody`]) run
 //! in-process, its nozzle histories handed to the deposit in memory.
 //!
-//! The run is the drive command's: the layout resolved from the model, the road built from
-//! the terrain choice, then the rapier model ([`drive::run_layout`]) or its exact
-//! linearisation ([`drive::run_linear`], breakpoints at the block's edges). The nozzle record
+//! The run is the drive command's ([`crate::multibody::run_terrain`]): the layout resolved
+//! from the model, the road built from the terrain choice, then the rapier model or its exact
+//! linearisation (breakpoints at the block's edges). The nozzle record
 //! is [`DriveResult::nozzles`] itself (what `drive --out` writes to `nozzles.csv` at 10
 //! significant digits), the frame's heave and roll are the samples' `frame_z`, `frame_roll`.
 
 use crate::error::Error;
 use crate::model::Model;
-use crate::multibody::drive::{self, DriveOptions, DriveResult, TerrainChoice};
-use crate::multibody::road::BlockSide;
-use crate::multibody::Layout;
+use crate::multibody::{DriveOptions, DriveResult, TerrainChoice};
 
 use super::components::MotionParts;
 use super::motion::NozzleMotion;
 
-/// Which drive solver runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum DriveSolverChoice {
-    /// The nonlinear flexible multibody model on rapier.
-    Rapier,
-    /// Its exact linearisation about static equilibrium (point contact).
-    Linear,
-}
+/// Which drive solver runs (the drive command's).
+pub type DriveSolverChoice = crate::multibody::DriveSolver;
 
 /// A drive to run for the deposit.
 #[derive(Debug, Clone)]
@@ -40,25 +32,14 @@ pub struct DriveSource {
 
 /// Runs the drive as `boomdyn drive` does.
 pub fn run_drive_source(source: &DriveSource) -> Result<DriveResult, Error> {
-    let (model, options) = (&source.model, &source.options);
-    options.validate()?;
-    let layout = Layout::from_model(model, &options.layout)?;
-    let (road, name) = drive::build_road(model, &layout, &source.terrain, options)?;
-    match source.solver {
-        DriveSolverChoice::Rapier => {
-            drive::run_layout(model, &layout, road, &name, options, &mut |_, _| {})
-        }
-        DriveSolverChoice::Linear => {
-            let edges = match &source.terrain {
-                TerrainChoice::Block(_) => {
-                    let b = drive::block_road(model, &layout, BlockSide::Both)?;
-                    vec![b.leading_edge, b.leading_edge + b.length]
-                }
-                _ => Vec::new(),
-            };
-            drive::run_linear(model, &layout, road.as_ref(), &edges, &name, options)
-        }
-    }
+    source.options.validate()?;
+    crate::multibody::run_terrain(
+        &source.model,
+        &source.terrain,
+        &source.options,
+        source.solver,
+        &mut |_, _| {},
+    )
 }
 
 /// The nozzle record of a drive with the frame's heave and roll.

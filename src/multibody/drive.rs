@@ -344,6 +344,43 @@ pub fn summarize(
     }
 }
 
+/// Which model steps a drive.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DriveSolver {
+    /// The nonlinear flexible multibody model on rapier ([`run_layout`]).
+    Rapier,
+    /// Its exact linearisation about static equilibrium, point contact ([`run_linear`],
+    /// breakpoints at the block's edges).
+    Linear,
+}
+
+/// The whole drive of `boomdyn drive`: the layout of `model`, the road of `terrain`, solved by
+/// `solver`; `progress(k, n)` after each output step of the rapier model.
+pub fn run_terrain(
+    model: &Model,
+    terrain: &TerrainChoice,
+    options: &DriveOptions,
+    solver: DriveSolver,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<DriveResult, Error> {
+    let layout = Layout::from_model(model, &options.layout)?;
+    let (road, name) = build_road(model, &layout, terrain, options)?;
+    match solver {
+        DriveSolver::Rapier => run_layout(model, &layout, road, &name, options, progress),
+        DriveSolver::Linear => {
+            let edges = match terrain {
+                TerrainChoice::Block(_) => {
+                    // the block's edges along x are the same under either track
+                    let b = block_road(model, &layout, BlockSide::Both)?;
+                    vec![b.leading_edge, b.leading_edge + b.length]
+                }
+                _ => Vec::new(),
+            };
+            run_linear(model, &layout, road.as_ref(), &edges, &name, options)
+        }
+    }
+}
+
 /// The linear reference (`super::linear`) on the same grid: point contact only; the nozzle
 /// heights are its outputs at the nozzles (rigid frame motion plus the Hermite deflection).
 pub fn run_linear(

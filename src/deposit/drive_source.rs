@@ -32,7 +32,6 @@ pub struct DriveSource {
 
 /// Runs the drive as `boomdyn drive` does.
 pub fn run_drive_source(source: &DriveSource) -> Result<DriveResult, Error> {
-    source.options.validate()?;
     crate::multibody::run_terrain(
         &source.model,
         &source.terrain,

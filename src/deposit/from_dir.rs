@@ -110,16 +110,9 @@ pub fn parse_named_columns(
         .collect::<Result<_, _>>()?;
     let mut columns = vec![Vec::new(); wanted.len()];
     for (i, line) in lines {
-        if line.trim().is_empty() {
+        let Some(fields) = data_row(path, i, line, names.len())? else {
             continue;
-        }
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        if fields.len() != names.len() {
-            return Err(err(
-                i + 1,
-                format!("expected {} fields, found {}", names.len(), fields.len()),
-            ));
-        }
+        };
         for (c, &j) in index.iter().enumerate() {
             match fields[j].parse::<f64>() {
                 Ok(v) if v.is_finite() => columns[c].push(v),
@@ -133,6 +126,28 @@ pub fn parse_named_columns(
         }
     }
     Ok(columns)
+}
+
+/// The trimmed fields of data line `index` (0-based) of a CSV whose header has `width`
+/// columns; `None` for a blank line.
+fn data_row<'a>(
+    path: &Path,
+    index: usize,
+    line: &'a str,
+    width: usize,
+) -> Result<Option<Vec<&'a str>>, InputError> {
+    if line.trim().is_empty() {
+        return Ok(None);
+    }
+    let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+    if fields.len() != width {
+        return Err(InputError::Record {
+            file: path.to_path_buf(),
+            line: index + 1,
+            message: format!("expected {width} fields, found {}", fields.len()),
+        });
+    }
+    Ok(Some(fields))
 }
 
 /// `speed_m_s` of a `summary.json`.
@@ -187,16 +202,9 @@ pub fn parse_nozzles_csv(
     let mut time = Vec::new();
     let mut histories = vec![Vec::new(); positions.len()];
     for (i, line) in lines {
-        if line.trim().is_empty() {
+        let Some(fields) = data_row(path, i, line, names.len())? else {
             continue;
-        }
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        if fields.len() != names.len() {
-            return Err(err(
-                i + 1,
-                format!("expected {} fields, found {}", names.len(), fields.len()),
-            ));
-        }
+        };
         for (c, f) in fields.iter().enumerate() {
             let v: f64 = match f.parse::<f64>() {
                 Ok(v) if v.is_finite() => v,

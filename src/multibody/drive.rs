@@ -363,6 +363,8 @@ pub fn run_terrain(
     solver: DriveSolver,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<DriveResult, Error> {
+    // before the layout and the road, so a bad step is named before either is built
+    options.validate()?;
     let layout = Layout::from_model(model, &options.layout)?;
     let (road, name) = build_road(model, &layout, terrain, options)?;
     match solver {

@@ -52,6 +52,8 @@ enum Operators {
         damping: Vec<f64>,
         /// `w_i^2`, 1/s^2.
         stiffness: Vec<f64>,
+        /// The diagonal of `S`, `1 + dt/2 (2 zeta_i w_i) + dt^2/4 w_i^2`.
+        step: Vec<f64>,
     },
 }
 
@@ -87,6 +89,9 @@ pub struct BoomState {
     pub a: Vec<f64>,
     /// `S^-1 r_n` of the step being taken.
     y: Vec<f64>,
+    /// Scratch: the predicted velocity and displacement of the step being taken.
+    p: Vec<f64>,
+    q: Vec<f64>,
     /// -1 for the right boom, +1 for the left.
     pub sigma: f64,
 }
@@ -143,11 +148,17 @@ impl BoomOperator {
                     .zip(&stiffness)
                     .map(|(b, k)| -b * gravity / k)
                     .collect();
+                let step = damping
+                    .iter()
+                    .zip(&stiffness)
+                    .map(|(c, k)| 1.0 + 0.5 * dt * c + 0.25 * dt * dt * k)
+                    .collect();
                 (
                     Operators::Modal {
                         shapes: basis.shapes.clone(),
                         damping,
                         stiffness,
+                        step,
                     },
                     pb1,
                     pb2,
@@ -187,14 +198,11 @@ impl BoomOperator {
     }
 
     fn solve_step(&self, x: &mut [f64]) {
-        let dt = self.dt;
         match &self.ops {
             Operators::Full { step, .. } => step.solve_in_place(x),
-            Operators::Modal {
-                damping, stiffness, ..
-            } => {
-                for ((x, c), k) in x.iter_mut().zip(damping).zip(stiffness) {
-                    *x /= 1.0 + 0.5 * dt * c + 0.25 * dt * dt * k;
+            Operators::Modal { step, .. } => {
+                for (x, s) in x.iter_mut().zip(step) {
+                    *x /= s;
                 }
             }
         }
@@ -232,6 +240,8 @@ impl BoomOperator {
             v: vec![0.0; n],
             a: vec![0.0; n],
             y: vec![0.0; n],
+            p: vec![0.0; n],
+            q: vec![0.0; n],
             sigma,
         }
     }
@@ -261,18 +271,17 @@ impl BoomOperator {
     /// `(force along the frame's z, moment about its x)` excluding the added-mass terms.
     pub fn begin_step(&self, s: &mut BoomState) -> (f64, f64) {
         let dt = self.dt;
-        let p: Vec<f64> =
-            s.v.iter()
-                .zip(&s.a)
-                .map(|(v, a)| v + 0.5 * dt * a)
-                .collect();
-        let q: Vec<f64> =
-            s.w.iter()
+        for (((p, q), w), (v, a)) in
+            s.p.iter_mut()
+                .zip(s.q.iter_mut())
+                .zip(&s.w)
                 .zip(s.v.iter().zip(&s.a))
-                .map(|(w, (v, a))| w + dt * v + 0.25 * dt * dt * a)
-                .collect();
+        {
+            *p = v + 0.5 * dt * a;
+            *q = w + dt * v + 0.25 * dt * dt * a;
+        }
         let mut y = std::mem::take(&mut s.y);
-        self.elastic_force(&p, &q, &mut y);
+        self.elastic_force(&s.p, &s.q, &mut y);
         self.solve_step(&mut y);
         let force = -dot(&self.b1, &y);
         let moment = -s.sigma * dot(&self.b2, &y);

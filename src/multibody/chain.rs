@@ -19,10 +19,26 @@
 //! `M q'' + h(q, q') = Q`, `h = sum_i m_i Jv_i^T (J'_i q')_v + Jw_i^T [I_i (J'_i q')_w +
 //! w_i x I_i w_i]`,
 //!
-//! with `J'_i q'` (the links' accelerations at zero `q''`) from the Jacobian at `q + eps q'`:
-//! `(J(q + eps q') - J(q)) q' / eps` ([`BIAS_STEP_S`]), a directional difference of rapier's
-//! kinematics. The applied forces enter through the same Jacobians as generalized forces
-//! `Q = sum J_p^T F` ([`LinkState::point_row`]).
+//! with `J'_i q'` (the links' accelerations at zero `q''`, [`Chain::bias_accelerations`]) by
+//! the rigid-chain recursion from the root outwards. Each joint's axes are fixed in its parent
+//! link (rapier's joint frames), so its prismatic axis `u` and revolute axis `n` turn with the
+//! parent, `u' = w_p x u`, `n' = w_p x n`, and at zero `q''`, with `o` the joint origin (the
+//! link's pose origin), `c` a centre of mass, `w_p`, `alpha_p`, `a_p` the parent's angular
+//! velocity, angular and centre-of-mass bias accelerations (zero for the fixed root):
+//!
+//! `alpha = alpha_p + w_p x sum_rev n q'_k`,
+//!
+//! `a_o = a_p + alpha_p x (o - c_p) + w_p x (w_p x (o - c_p)) + 2 w_p x sum_prism u q'_k`,
+//!
+//! `a_c = a_o + alpha x (c - o) + w x (w x (c - o))`
+//!
+//! (the acceleration of a point sliding in a rotating body: transport, centripetal and
+//! Coriolis terms). The axes are read from rapier's Jacobian columns of the link's own
+//! coordinates (`jv` of a prismatic one is `u`, `jw` of a revolute one is `n`). The directional
+//! difference of rapier's kinematics, `(J(q + eps q') - J(q)) q' / eps` ([`BIAS_STEP_S`],
+//! [`Chain::bias_accelerations_by_difference`]), is its check. The applied forces enter
+//! through the same Jacobians as generalized forces `Q = sum J_p^T F`
+//! ([`LinkState::point_row`]).
 //!
 //! Coordinates are held here (the master copy) and written to rapier's joints as
 //! displacements before each forward kinematics pass; rapier's one-angle revolute and
@@ -44,10 +60,41 @@ pub type Gen = [f64; NQ];
 /// A square matrix over the generalized coordinates.
 pub type GenMatrix = [[f64; NQ]; NQ];
 
-/// Step of the directional difference giving the bias accelerations, s (the coordinates move
-/// by `eps q'`, below 1e-6 m and rad: truncation `O(eps)` of a term of order `w^2` and
+/// Step of the directional difference that checks the bias accelerations, s (the coordinates
+/// move by `eps q'`, below 1e-6 m and rad: truncation `O(eps)` of a term of order `w^2` and
 /// rounding near 1e-9 of it).
 pub const BIAS_STEP_S: f64 = 1e-6;
+
+/// One joint of the chain: the parent link (`None`: the fixed root) and the link's own
+/// prismatic and revolute coordinates (axes fixed in the parent).
+struct JointSpec {
+    parent: Option<usize>,
+    prismatic: &'static [usize],
+    revolute: &'static [usize],
+}
+
+/// The chain's joints by link (see the module doc).
+const JOINTS: [JointSpec; 3] = [
+    JointSpec {
+        parent: None,
+        prismatic: &[HEAVE],
+        revolute: &[PITCH],
+    },
+    JointSpec {
+        parent: Some(CARRIER),
+        prismatic: &[],
+        revolute: &[ROLL],
+    },
+    JointSpec {
+        parent: Some(CHASSIS),
+        prismatic: &[FRAME_HEAVE],
+        revolute: &[FRAME_ROLL],
+    },
+];
+
+/// Coordinates that move each link (its ancestors' and its own, a prefix of `q`): the other
+/// Jacobian columns are zero.
+const LINK_COORDINATES: [usize; 3] = [PITCH + 1, ROLL + 1, NQ];
 
 /// Link index of the carrier, the chassis and the frame in [`Chain`]'s arrays.
 pub const CARRIER: usize = 0;
@@ -83,6 +130,9 @@ pub struct LinkState {
     pub inertia: Matrix,
     /// Mass, kg.
     pub mass: f64,
+    /// Number of leading coordinates that move the link (the Jacobian columns from it on are
+    /// zero).
+    pub columns: usize,
 }
 
 impl LinkState {
@@ -90,7 +140,7 @@ impl LinkState {
     pub fn velocity(&self, v: &Gen) -> (Vector, Vector) {
         let mut lin = Vector::ZERO;
         let mut ang = Vector::ZERO;
-        for k in 0..NQ {
+        for k in 0..self.columns {
             lin += self.jv[k] * v[k];
             ang += self.jw[k] * v[k];
         }
@@ -102,7 +152,7 @@ impl LinkState {
     pub fn point_row(&self, p: Vector, d: Vector) -> Gen {
         let rxd = (p - self.com).cross(d);
         let mut row = [0.0; NQ];
-        for (k, r) in row.iter_mut().enumerate() {
+        for (k, r) in row.iter_mut().enumerate().take(self.columns) {
             *r = d.dot(self.jv[k]) + rxd.dot(self.jw[k]);
         }
         row
@@ -111,7 +161,7 @@ impl LinkState {
     /// The generalized row of the angular velocity about the world axis `n`.
     pub fn angular_row(&self, n: Vector) -> Gen {
         let mut row = [0.0; NQ];
-        for (k, r) in row.iter_mut().enumerate() {
+        for (k, r) in row.iter_mut().enumerate().take(self.columns) {
             *r = n.dot(self.jw[k]);
         }
         row
@@ -127,6 +177,8 @@ pub struct Chain {
     link_ids: [usize; 3],
     /// Local mass properties of each link.
     mprops: [MassProperties; 3],
+    /// Local inertia matrix of each link about its centre of mass.
+    local_inertia: [Matrix; 3],
     /// Assembly index of each link's first coordinate.
     assembly: [usize; 3],
     ndofs: usize,
@@ -182,6 +234,7 @@ impl Chain {
             });
         }
         let mprops = handles.map(|h| bodies[h].mass_properties().local_mprops);
+        let local_inertia = mprops.map(|m| m.reconstruct_inertia_matrix());
         let zero = LinkState {
             pose: Pose::IDENTITY,
             com: Vector::ZERO,
@@ -189,6 +242,7 @@ impl Chain {
             jw: [Vector::ZERO; NQ],
             inertia: Matrix::ZERO,
             mass: 0.0,
+            columns: 0,
         };
         let mut chain = Self {
             bodies,
@@ -196,6 +250,7 @@ impl Chain {
             multibody,
             link_ids: ids.map(|l| l.id),
             mprops,
+            local_inertia,
             assembly,
             ndofs,
             q: [0.0; NQ],
@@ -256,9 +311,11 @@ impl Chain {
             state.pose = pose;
             state.com = pose.transform_point(mp.local_com);
             state.mass = mp.mass();
-            state.inertia = r * mp.reconstruct_inertia_matrix() * r.transpose();
+            state.inertia = r * self.local_inertia[i] * r.transpose();
+            let columns = LINK_COORDINATES[i].min(self.ndofs);
+            state.columns = columns;
             for k in 0..NQ {
-                if k < self.ndofs {
+                if k < columns {
                     state.jv[k] = Vector::new(j[(0, k)], j[(1, k)], j[(2, k)]);
                     state.jw[k] = Vector::new(j[(3, k)], j[(4, k)], j[(5, k)]);
                 } else {
@@ -275,9 +332,12 @@ impl Chain {
     pub fn mass_matrix(&self) -> GenMatrix {
         let mut m = [[0.0; NQ]; NQ];
         for l in &self.links {
-            let iw: [Vector; NQ] = std::array::from_fn(|k| l.inertia * l.jw[k]);
-            for a in 0..self.ndofs {
-                for b in a..self.ndofs {
+            let mut iw = [Vector::ZERO; NQ];
+            for k in 0..l.columns {
+                iw[k] = l.inertia * l.jw[k];
+            }
+            for a in 0..l.columns {
+                for b in a..l.columns {
                     let v = l.mass * l.jv[a].dot(l.jv[b]) + l.jw[a].dot(iw[b]);
                     m[a][b] += v;
                     if a != b {
@@ -292,11 +352,48 @@ impl Chain {
         m
     }
 
-    /// Moves the chain to `q` (as [`Self::set_coordinates`]) and returns the links'
-    /// velocity-product accelerations `J' q'` there for the velocity `v`: `(linear at the
-    /// centre of mass, angular)` per link. Runs rapier's forward kinematics at `q + eps v`,
-    /// then at `q`.
-    pub fn move_to(&mut self, q: &Gen, v: &Gen) -> [(Vector, Vector); 3] {
+    /// The links' velocity-product (bias) accelerations `J' q'` at the coordinates last set
+    /// for the velocity `v`: `(linear at the centre of mass, angular)` per link, world axes,
+    /// by the recursion of the module doc.
+    pub fn bias_accelerations(&self, v: &Gen) -> [(Vector, Vector); 3] {
+        let mut out = [(Vector::ZERO, Vector::ZERO); 3];
+        for (i, joint) in JOINTS.iter().enumerate() {
+            let l = &self.links[i];
+            let o = l.pose.translation;
+            let (_, w) = l.velocity(v);
+            let (a_o, alpha) = match joint.parent {
+                None => (Vector::ZERO, Vector::ZERO),
+                Some(p) => {
+                    let parent = &self.links[p];
+                    let (_, w_p) = parent.velocity(v);
+                    let (a_p, alpha_p) = out[p];
+                    let mut slide = Vector::ZERO;
+                    for &k in joint.prismatic.iter().filter(|&&k| k < self.ndofs) {
+                        slide += l.jv[k] * v[k];
+                    }
+                    let mut spin = Vector::ZERO;
+                    for &k in joint.revolute.iter().filter(|&&k| k < self.ndofs) {
+                        spin += l.jw[k] * v[k];
+                    }
+                    let r = o - parent.com;
+                    (
+                        a_p + alpha_p.cross(r) + w_p.cross(w_p.cross(r)) + 2.0 * w_p.cross(slide),
+                        alpha_p + w_p.cross(spin),
+                    )
+                }
+            };
+            let r = l.com - o;
+            out[i] = (a_o + alpha.cross(r) + w.cross(w.cross(r)), alpha);
+        }
+        out
+    }
+
+    /// Moves the chain to `q` (as [`Self::set_coordinates`]) and returns the links' bias
+    /// accelerations there for the velocity `v` by a directional difference of rapier's
+    /// kinematics, `(J(q + eps v) - J(q)) v / eps` ([`BIAS_STEP_S`]): the check of
+    /// [`Self::bias_accelerations`] (truncation `O(eps)`). Runs rapier's forward kinematics at
+    /// `q + eps v`, then at `q`.
+    pub fn bias_accelerations_by_difference(&mut self, q: &Gen, v: &Gen) -> [(Vector, Vector); 3] {
         let eps = BIAS_STEP_S;
         let mut shifted = *q;
         for k in 0..self.ndofs {
@@ -320,7 +417,7 @@ impl Chain {
             let (_, w) = l.velocity(v);
             let f = *bl * l.mass;
             let tau = l.inertia * *ba + w.cross(l.inertia * w);
-            for (k, hk) in h.iter_mut().enumerate().take(self.ndofs) {
+            for (k, hk) in h.iter_mut().enumerate().take(l.columns) {
                 *hk += f.dot(l.jv[k]) + tau.dot(l.jw[k]);
             }
         }

@@ -15,6 +15,7 @@ pub(crate) mod road;
 pub(crate) mod world;
 
 pub use boom::*;
+pub use chain::Chain;
 pub use layout::*;
 pub use linear::*;
 

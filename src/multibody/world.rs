@@ -399,6 +399,11 @@ impl DriveWorld {
         &self.chain
     }
 
+    /// The kinematic chain, taking the world apart (for checks that move the chain freely).
+    pub fn into_chain(self) -> Chain {
+        self.chain
+    }
+
     /// rapier's own mass matrix of the chain at the current state (the check of
     /// `Chain::mass_matrix`; slow).
     pub fn rapier_mass_matrix(&mut self) -> super::chain::GenMatrix {
@@ -489,7 +494,8 @@ impl DriveWorld {
             q1[k] += dt * self.v[k] + 0.5 * dt * dt * self.a[k];
             vs[k] += 0.5 * dt * self.a[k];
         }
-        let bias = self.chain.move_to(&q1, &vs);
+        self.chain.set_coordinates(&q1);
+        let bias = self.chain.bias_accelerations(&vs);
         self.steps += 1;
         self.v = vs;
         self.contacts = self.contacts()?;
@@ -727,11 +733,14 @@ impl AxisSampler {
     /// The displacements at the world's current state, m.
     pub fn displacements(&self, world: &DriveWorld) -> Vec<f64> {
         let pose = world.chain.link(FRAME).pose;
-        let nz = pose.rotation * Z;
+        // the frame's rotation: a point (0, y, 0) of the frame rises by y R_zy
+        let r = Matrix::from_quat(pose.rotation);
+        let (rzy, nz) = (r.y_axis.z, r.z_axis);
+        let dz = pose.translation.z - world.mount0.z;
         self.points
             .iter()
             .map(|p| {
-                let rigid = pose.transform_point(Vector::new(0.0, p.y, 0.0)).z - world.mount0.z;
+                let rigid = dz + p.y * rzy;
                 match &p.boom {
                     None => rigid,
                     Some((i, row)) => {

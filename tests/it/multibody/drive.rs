@@ -469,3 +469,74 @@ fn chain_mass_matrix_is_rapiers() {
         );
     }
 }
+
+/// The analytic bias accelerations against the directional difference of rapier's kinematics
+/// (`BIAS_STEP_S` = 1e-6 s): its truncation is `eps |v|` relative (below 1e-6 here) and its
+/// rounding near 1e-10 relative, so 1e-5 of the largest bias leaves a factor 10.
+const BIAS_FD_TOL: f64 = 1e-5;
+/// The states' velocities (0.2 to 1 m/s and rad/s) give bias accelerations of this order at
+/// least (m/s^2, rad/s^2): the comparison is not of two zeros.
+const BIAS_SCALE_MIN: f64 = 1e-2;
+
+/// Deterministic draws in `[0, 1)` (splitmix64).
+fn uniform(state: &mut u64) -> f64 {
+    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// A magnitude in `[lo, hi)` with a random sign.
+fn signed(state: &mut u64, lo: f64, hi: f64) -> f64 {
+    let m = lo + (hi - lo) * uniform(state);
+    if uniform(state) < 0.5 {
+        -m
+    } else {
+        m
+    }
+}
+
+#[test]
+fn analytic_bias_accelerations_match_the_difference_of_rapiers_kinematics() {
+    let model = load_model(None).unwrap();
+    let mut rng = 0x5eed_u64;
+    for roll_locked in [false, true] {
+        let mut o = DriveOptions::defaults();
+        o.layout.boom_modes = Some(DEFAULT_BOOM_MODES);
+        o.layout.roll_locked = roll_locked;
+        let layout = Layout::from_model(&model, &o.layout).unwrap();
+        let road = block_road(&model, &layout, BlockSide::Left).unwrap();
+        let mut chain = DriveWorld::new(&layout, Box::new(road), &o.world)
+            .unwrap()
+            .into_chain();
+        let n = chain.ndofs();
+        assert_eq!(n, if roll_locked { 4 } else { 5 });
+        for _ in 0..20 {
+            let mut q = [0.0; 5];
+            let mut v = [0.0; 5];
+            for k in 0..n {
+                q[k] = signed(&mut rng, 0.02, 0.1);
+                v[k] = signed(&mut rng, 0.2, 1.0);
+            }
+            chain.set_coordinates(&q);
+            let ours = chain.bias_accelerations(&v);
+            let fd = chain.bias_accelerations_by_difference(&q, &v);
+            assert_eq!(chain.coordinates(), &q);
+            let scale = fd
+                .iter()
+                .flat_map(|(a, b)| [a.length(), b.length()])
+                .fold(0.0f64, f64::max);
+            assert!(scale > BIAS_SCALE_MIN, "{fd:?}");
+            for (i, ((a, b), (fa, fb))) in ours.iter().zip(&fd).enumerate() {
+                let (da, db) = ((*a - *fa).length(), (*b - *fb).length());
+                assert!(
+                    da <= BIAS_FD_TOL * scale && db <= BIAS_FD_TOL * scale,
+                    "link {i}, roll locked {roll_locked}, q {q:?}, v {v:?}: \
+                     analytic {ours:?}\ndifference {fd:?}"
+                );
+            }
+        }
+    }
+}

@@ -390,7 +390,7 @@ impl Chain {
 
     /// Moves the chain to `q` (as [`Self::set_coordinates`]) and returns the links' bias
     /// accelerations there for the velocity `v` by a directional difference of rapier's
-    /// kinematics, `(J(q + eps v) - J(q)) v / eps` ([`BIAS_STEP_S`]): the check of
+    /// kinematics, `(J(q + eps v) - J(q)) v / eps` (`BIAS_STEP_S`, 1e-6 s): the check of
     /// [`Self::bias_accelerations`] (truncation `O(eps)`). Runs rapier's forward kinematics at
     /// `q + eps v`, then at `q`.
     pub fn bias_accelerations_by_difference(&mut self, q: &Gen, v: &Gen) -> [(Vector, Vector); 3] {

@@ -697,9 +697,36 @@ pub struct AxisSampler {
 struct AxisPoint {
     y: f64,
     /// Boom (0 left, 1 right) and its deflection row; `None` inside the centre section.
-    boom: Option<(usize, Vec<(usize, f64)>)>,
+    boom: Option<(usize, AxisRow)>,
     /// Static deflection there (the datum), m.
     datum: f64,
+}
+
+/// A deflection row on the stepped coordinates.
+#[derive(Debug, Clone)]
+enum AxisRow {
+    /// Every coordinate in order (a modal boom's row).
+    Dense(Vec<f64>),
+    /// `(index, coefficient)` (the FE DOFs of one element).
+    Sparse(Vec<(usize, f64)>),
+}
+
+impl AxisRow {
+    fn new(row: Vec<(usize, f64)>, coordinates: usize) -> Self {
+        let dense = row.len() == coordinates && row.iter().enumerate().all(|(i, (k, _))| i == *k);
+        if dense {
+            AxisRow::Dense(row.into_iter().map(|(_, c)| c).collect())
+        } else {
+            AxisRow::Sparse(row)
+        }
+    }
+
+    fn apply(&self, w: &[f64]) -> f64 {
+        match self {
+            AxisRow::Dense(row) => row.iter().zip(w).map(|(c, w)| c * w).sum(),
+            AxisRow::Sparse(row) => row.iter().map(|(k, c)| c * w[*k]).sum(),
+        }
+    }
 }
 
 impl AxisSampler {
@@ -722,7 +749,7 @@ impl AxisSampler {
                 let datum = boom.deflection_at(&world.static_deflection, s);
                 AxisPoint {
                     y,
-                    boom: Some((i, boom.deflection_row(s))),
+                    boom: Some((i, AxisRow::new(boom.deflection_row(s), boom.coordinates()))),
                     datum,
                 }
             })
@@ -744,8 +771,7 @@ impl AxisSampler {
                 match &p.boom {
                     None => rigid,
                     Some((i, row)) => {
-                        let w = &world.booms[*i].w;
-                        let u: f64 = row.iter().map(|(k, c)| c * w[*k]).sum();
+                        let u = row.apply(&world.booms[*i].w);
                         rigid + nz.z * u - p.datum
                     }
                 }

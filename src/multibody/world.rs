@@ -399,6 +399,11 @@ impl DriveWorld {
         &self.chain
     }
 
+    /// The kinematic chain, taking the world apart (for checks that move the chain freely).
+    pub fn into_chain(self) -> Chain {
+        self.chain
+    }
+
     /// rapier's own mass matrix of the chain at the current state (the check of
     /// `Chain::mass_matrix`; slow).
     pub fn rapier_mass_matrix(&mut self) -> super::chain::GenMatrix {
@@ -489,7 +494,8 @@ impl DriveWorld {
             q1[k] += dt * self.v[k] + 0.5 * dt * dt * self.a[k];
             vs[k] += 0.5 * dt * self.a[k];
         }
-        let bias = self.chain.move_to(&q1, &vs);
+        self.chain.set_coordinates(&q1);
+        let bias = self.chain.bias_accelerations(&vs);
         self.steps += 1;
         self.v = vs;
         self.contacts = self.contacts()?;
@@ -691,9 +697,36 @@ pub struct AxisSampler {
 struct AxisPoint {
     y: f64,
     /// Boom (0 left, 1 right) and its deflection row; `None` inside the centre section.
-    boom: Option<(usize, Vec<(usize, f64)>)>,
+    boom: Option<(usize, AxisRow)>,
     /// Static deflection there (the datum), m.
     datum: f64,
+}
+
+/// A deflection row on the stepped coordinates.
+#[derive(Debug, Clone)]
+enum AxisRow {
+    /// Every coordinate in order (a modal boom's row).
+    Dense(Vec<f64>),
+    /// `(index, coefficient)` (the FE DOFs of one element).
+    Sparse(Vec<(usize, f64)>),
+}
+
+impl AxisRow {
+    fn new(row: Vec<(usize, f64)>, coordinates: usize) -> Self {
+        let dense = row.len() == coordinates && row.iter().enumerate().all(|(i, (k, _))| i == *k);
+        if dense {
+            AxisRow::Dense(row.into_iter().map(|(_, c)| c).collect())
+        } else {
+            AxisRow::Sparse(row)
+        }
+    }
+
+    fn apply(&self, w: &[f64]) -> f64 {
+        match self {
+            AxisRow::Dense(row) => row.iter().zip(w).map(|(c, w)| c * w).sum(),
+            AxisRow::Sparse(row) => row.iter().map(|(k, c)| c * w[*k]).sum(),
+        }
+    }
 }
 
 impl AxisSampler {
@@ -716,7 +749,7 @@ impl AxisSampler {
                 let datum = boom.deflection_at(&world.static_deflection, s);
                 AxisPoint {
                     y,
-                    boom: Some((i, boom.deflection_row(s))),
+                    boom: Some((i, AxisRow::new(boom.deflection_row(s), boom.coordinates()))),
                     datum,
                 }
             })
@@ -727,16 +760,18 @@ impl AxisSampler {
     /// The displacements at the world's current state, m.
     pub fn displacements(&self, world: &DriveWorld) -> Vec<f64> {
         let pose = world.chain.link(FRAME).pose;
-        let nz = pose.rotation * Z;
+        // the frame's rotation: a point (0, y, 0) of the frame rises by y R_zy
+        let r = Matrix::from_quat(pose.rotation);
+        let (rzy, nz) = (r.y_axis.z, r.z_axis);
+        let dz = pose.translation.z - world.mount0.z;
         self.points
             .iter()
             .map(|p| {
-                let rigid = pose.transform_point(Vector::new(0.0, p.y, 0.0)).z - world.mount0.z;
+                let rigid = dz + p.y * rzy;
                 match &p.boom {
                     None => rigid,
                     Some((i, row)) => {
-                        let w = &world.booms[*i].w;
-                        let u: f64 = row.iter().map(|(k, c)| c * w[*k]).sum();
+                        let u = row.apply(&world.booms[*i].w);
                         rigid + nz.z * u - p.datum
                     }
                 }

@@ -44,6 +44,17 @@ pub const REFERENCE_ATOL: f64 = 1e-11;
 /// Largest number of adaptive steps before giving up.
 pub const MAX_ADAPTIVE_STEPS: usize = 5_000_000;
 
+/// Largest work of one adaptive run, in accepted steps times states: about a minute of CPU
+/// at the measured cost of about 0.26 us per step and state (release build, 400 elements:
+/// 10 008 steps of 1604 states in 4.25 s; the sparse LU solves and products are linear in
+/// the states). That run needs 1.6e7, a sixteenth of it. The step count rises steeply above
+/// about 400 elements (0.5 s of the pulse: 1945 steps at 400 elements, 3531 at 500, 7683 at
+/// 600, 18 617 at 700, 34 335 at 800, with Newton failures from 700 on; the absolute
+/// tolerance [`REFERENCE_ATOL`] sets them: 10 214 steps at 800 elements with 1e-10, 3059
+/// with 1e-9), so a run that would take many minutes is stopped with the count and an
+/// estimate instead of running silently.
+pub const MAX_ADAPTIVE_WORK: u64 = 250_000_000;
+
 /// Largest memory the adaptive reference may take, bytes (2 GiB, the command-line budget).
 pub const ADAPTIVE_MEMORY_BUDGET_BYTES: u64 = 2 << 30;
 
@@ -91,6 +102,23 @@ pub struct AdaptiveResponse {
     pub y2: Option<Vec<f64>>,
     /// Number of internal steps taken.
     pub internal_steps: usize,
+    /// diffsol's counters of the run.
+    pub statistics: AdaptiveStatistics,
+}
+
+/// diffsol's counters of one adaptive run (its `OdeSolverStatistics`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct AdaptiveStatistics {
+    /// Accepted steps.
+    pub steps: usize,
+    /// Steps rejected by the error test.
+    pub error_test_failures: usize,
+    /// Factorisations of the Newton matrix (linear-solver setups).
+    pub factorisations: usize,
+    /// Newton iterations over all stages and steps.
+    pub newton_iterations: usize,
+    /// Newton convergence failures.
+    pub newton_failures: usize,
 }
 
 type SparseMatrix = FaerSparseMat<f64>;
@@ -103,7 +131,35 @@ fn diffsol_error(time: f64, step: usize, e: impl std::fmt::Display) -> Numerical
     }
 }
 
-/// Integrates from rest to `steps dt`, sampling the watched DOFs at every `k dt`.
+/// The error of a run that spent its work budget at `t_now` of `t_end`.
+fn over_work(
+    steps: usize,
+    nstates: usize,
+    t_now: f64,
+    t_end: f64,
+    max_work: u64,
+) -> NumericalError {
+    let estimate = if t_now > 0.0 {
+        format!(
+            "about {:.0} steps if the rest took steps as short as so far",
+            steps as f64 * t_end / t_now
+        )
+    } else {
+        "an unknown number of steps".into()
+    };
+    NumericalError::NoConvergence {
+        what: format!("the adaptive (diffsol) reference with {nstates} states"),
+        detail: format!(
+            "stopped after {steps} steps at t = {t_now:.4} s of {t_end} s: the work budget of \
+             {max_work} steps x states (a few minutes of CPU) is spent, and the whole run would \
+             need {estimate}; on fine meshes the error test at atol {REFERENCE_ATOL:e} makes \
+             the steps short: use fewer elements (up to about 500) or the Newmark or HHT solver"
+        ),
+    }
+}
+
+/// Integrates from rest to `steps dt`, sampling the watched DOFs at every `k dt`, within
+/// [`MAX_ADAPTIVE_WORK`].
 pub fn integrate_adaptive(
     system: &LinearDynamics,
     drive: AdaptiveDrive<'_>,
@@ -111,6 +167,21 @@ pub fn integrate_adaptive(
     steps: usize,
     rtol: f64,
     watch: &[usize],
+) -> Result<AdaptiveResponse, NumericalError> {
+    integrate_adaptive_within(system, drive, dt, steps, rtol, watch, MAX_ADAPTIVE_WORK)
+}
+
+/// [`integrate_adaptive`] with a work budget of `max_work` accepted steps times states: a
+/// run that spends it stops with [`NumericalError::NoConvergence`], naming the steps taken,
+/// the time reached and an estimate of the steps the whole run would take.
+pub fn integrate_adaptive_within(
+    system: &LinearDynamics,
+    drive: AdaptiveDrive<'_>,
+    dt: f64,
+    steps: usize,
+    rtol: f64,
+    watch: &[usize],
+    max_work: u64,
 ) -> Result<AdaptiveResponse, NumericalError> {
     let n = system.dofs();
     let (record, stages) = match drive {
@@ -188,6 +259,9 @@ pub fn integrate_adaptive(
                 .map_err(|e| diffsol_error(solver.state().t, next_k, e))?;
             internal_steps += 1;
             let t_now = solver.state().t;
+            if (internal_steps as u64).saturating_mul(nstates as u64) > max_work {
+                return Err(over_work(internal_steps, nstates, t_now, t_end, max_work));
+            }
             while next_k <= steps && (next_k as f64 * dt) <= t_now * (1.0 + 1e-14) {
                 let tk = (next_k as f64 * dt).min(t_now);
                 let x = solver
@@ -220,10 +294,19 @@ pub fn integrate_adaptive(
         record_state(&|i| xs[i]);
         next_k += 1;
     }
+    let stats = solver.get_statistics();
+    let statistics = AdaptiveStatistics {
+        steps: stats.number_of_steps,
+        error_test_failures: stats.number_of_error_test_failures,
+        factorisations: stats.number_of_linear_solver_setups,
+        newton_iterations: stats.number_of_nonlinear_solver_iterations,
+        newton_failures: stats.number_of_nonlinear_solver_fails,
+    };
     Ok(AdaptiveResponse {
         dofs,
         y1,
         y2,
         internal_steps,
+        statistics,
     })
 }

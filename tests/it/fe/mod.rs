@@ -6,6 +6,7 @@ mod cantilever_flexibility;
 mod convergence;
 mod coupled;
 mod diffsol;
+mod diffsol_cost;
 mod drive;
 mod element;
 mod hht;

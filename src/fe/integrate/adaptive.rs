@@ -15,6 +15,10 @@
 //! keeps its own loop (step, stop at each record sample, interpolate onto the grid) and does
 //! not implement the fixed-step trait [`super::FixedStepper`] nor run in [`super::drive()`].
 //!
+//! A run is stopped with the steps taken and an estimate once its work (accepted steps times
+//! states) exceeds [`MAX_ADAPTIVE_WORK`]: above about 400 elements the steps shorten steeply
+//! with the mesh (see there), and at 1000 elements the default run would need about 1.1e6.
+//!
 //! The equations are given to diffsol with their sparse operators and known sparsity
 //! ([`super::first_order`], built by `OdeBuilder::build_from_eqn`): no `n x n` matrix is
 //! formed, and the memory is linear in the stored entries of `K`, `C` and `M`
@@ -44,15 +48,16 @@ pub const REFERENCE_ATOL: f64 = 1e-11;
 /// Largest number of adaptive steps before giving up.
 pub const MAX_ADAPTIVE_STEPS: usize = 5_000_000;
 
-/// Largest work of one adaptive run, in accepted steps times states: about a minute of CPU
-/// at the measured cost of about 0.26 us per step and state (release build, 400 elements:
-/// 10 008 steps of 1604 states in 4.25 s; the sparse LU solves and products are linear in
-/// the states). That run needs 1.6e7, a sixteenth of it. The step count rises steeply above
-/// about 400 elements (0.5 s of the pulse: 1945 steps at 400 elements, 3531 at 500, 7683 at
-/// 600, 18 617 at 700, 34 335 at 800, with Newton failures from 700 on; the absolute
-/// tolerance [`REFERENCE_ATOL`] sets them: 10 214 steps at 800 elements with 1e-10, 3059
-/// with 1e-9), so a run that would take many minutes is stopped with the count and an
-/// estimate instead of running silently.
+/// Largest work of one adaptive run, in accepted steps times states. Measured (release
+/// build, default run of 5 s): 400 elements take 10 008 steps of 1604 states in 4.25 s of
+/// CPU (0.26 us per step and state, 1.6e7, a sixteenth of the budget); a run that spends the
+/// budget stops after 94 s of CPU at 1000 elements, 181 s at 2000 and 237 s at 5000 (the
+/// cost per step and state rises with the mesh: more Newton iterations and factorisations per
+/// step). The step count rises steeply above about 400 elements (0.5 s of the pulse: 1945
+/// steps at 400 elements, 3531 at 500, 7683 at 600, 18 617 at 700, 34 335 at 800, with Newton
+/// failures from 700 on; the absolute tolerance [`REFERENCE_ATOL`] sets them: 10 214 steps at
+/// 800 elements with 1e-10, 3059 with 1e-9), so a run that would take hours is stopped with
+/// the count and an estimate instead of running silently.
 pub const MAX_ADAPTIVE_WORK: u64 = 250_000_000;
 
 /// Largest memory the adaptive reference may take, bytes (2 GiB, the command-line budget).

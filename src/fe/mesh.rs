@@ -72,6 +72,24 @@ impl BeamMesh {
         }
     }
 
+    /// The element holding the point at distance `s` (m) from the root (the last one past
+    /// the tip), its free-DOF indices and the Hermite shape functions there:
+    /// `w(s) = sum_k n_k u_(dofs_k)`, `n = [1 - 3 xi^2 + 2 xi^3, h (xi - 2 xi^2 + xi^3),
+    /// 3 xi^2 - 2 xi^3, h (xi^3 - xi^2)]`, `xi = (s - e h) / h` clamped to `[0, 1]`.
+    pub fn point_shape(&self, s: f64) -> ([Option<usize>; 4], [f64; 4]) {
+        let h = self.element_length();
+        let e = ((s / h).floor() as usize).min(self.elements - 1);
+        let xi = ((s - e as f64 * h) / h).clamp(0.0, 1.0);
+        let (x2, x3) = (xi * xi, xi * xi * xi);
+        let shape = [
+            1.0 - 3.0 * x2 + 2.0 * x3,
+            h * (xi - 2.0 * x2 + x3),
+            3.0 * x2 - 2.0 * x3,
+            h * (x3 - x2),
+        ];
+        (self.element_dofs(e), shape)
+    }
+
     /// Assembles `K`, `M` and the rigid inertia load.
     pub fn assemble(&self) -> ClampedBeam {
         assert!(self.elements >= 1, "a mesh needs at least one element");

@@ -96,6 +96,25 @@ pub struct BoomState {
     pub sigma: f64,
 }
 
+/// A deflection row on a boom's stepped coordinates ([`BoomOperator::deflection_row`]).
+#[derive(Debug, Clone)]
+pub enum DeflectionRow {
+    /// One coefficient per mode, in order (a modal boom).
+    Modal(Vec<f64>),
+    /// `(DOF, coefficient)` of the element's free DOFs (full FE).
+    Nodal(Vec<(usize, f64)>),
+}
+
+impl DeflectionRow {
+    /// The row applied to the stepped coordinates `w`.
+    pub fn apply(&self, w: &[f64]) -> f64 {
+        match self {
+            DeflectionRow::Modal(row) => row.iter().zip(w).map(|(c, w)| c * w).sum(),
+            DeflectionRow::Nodal(row) => row.iter().map(|(k, c)| c * w[*k]).sum(),
+        }
+    }
+}
+
 impl BoomOperator {
     /// Assembles the boom of `layout` for time step `dt`.
     pub fn new(layout: &BoomsLayout, dt: f64, gravity: f64) -> Result<Self, Error> {
@@ -319,44 +338,27 @@ impl BoomOperator {
     }
 
     /// Elastic deflection at distance `s` (m) from the root, Hermite shape functions of the
-    /// element holding it, from free-DOF values `u`.
+    /// element holding it ([`crate::fe::BeamMesh::point_shape`]), from free-DOF values `u`.
     pub fn deflection_at(&self, u: &[f64], s: f64) -> f64 {
-        let h = self.mesh.element_length();
-        let e = ((s / h).floor() as usize).min(self.mesh.elements - 1);
-        let xi = ((s - e as f64 * h) / h).clamp(0.0, 1.0);
-        let d = self.mesh.element_dofs(e);
+        let (d, n) = self.mesh.point_shape(s);
         let get = |k: usize| d[k].map_or(0.0, |i| u[i]);
-        let (x2, x3) = (xi * xi, xi * xi * xi);
-        let n1 = 1.0 - 3.0 * x2 + 2.0 * x3;
-        let n2 = h * (xi - 2.0 * x2 + x3);
-        let n3 = 3.0 * x2 - 2.0 * x3;
-        let n4 = h * (x3 - x2);
-        n1 * get(0) + n2 * get(1) + n3 * get(2) + n4 * get(3)
+        n[0] * get(0) + n[1] * get(1) + n[2] * get(2) + n[3] * get(3)
     }
 
-    /// The deflection at distance `s` (m) from the root as a sparse row on the stepped
-    /// coordinates, `(index, coefficient)`: the Hermite shape functions of the element holding
-    /// the point, through the modes for a modal boom.
-    pub fn deflection_row(&self, s: f64) -> Vec<(usize, f64)> {
-        let h = self.mesh.element_length();
-        let e = ((s / h).floor() as usize).min(self.mesh.elements - 1);
-        let xi = ((s - e as f64 * h) / h).clamp(0.0, 1.0);
-        let d = self.mesh.element_dofs(e);
-        let (x2, x3) = (xi * xi, xi * xi * xi);
-        let n = [
-            1.0 - 3.0 * x2 + 2.0 * x3,
-            h * (xi - 2.0 * x2 + x3),
-            3.0 * x2 - 2.0 * x3,
-            h * (x3 - x2),
-        ];
+    /// The deflection at distance `s` (m) from the root as a row on the stepped
+    /// coordinates: the Hermite shape functions of the element holding the point, through
+    /// the modes for a modal boom.
+    pub fn deflection_row(&self, s: f64) -> DeflectionRow {
+        let (d, n) = self.mesh.point_shape(s);
         let dofs: Vec<(usize, f64)> = (0..4).filter_map(|k| d[k].map(|i| (i, n[k]))).collect();
         match &self.ops {
-            Operators::Full { .. } => dofs,
-            Operators::Modal { shapes, .. } => shapes
-                .iter()
-                .enumerate()
-                .map(|(m, phi)| (m, dofs.iter().map(|(i, c)| c * phi[*i]).sum()))
-                .collect(),
+            Operators::Full { .. } => DeflectionRow::Nodal(dofs),
+            Operators::Modal { shapes, .. } => DeflectionRow::Modal(
+                shapes
+                    .iter()
+                    .map(|phi| dofs.iter().map(|(i, c)| c * phi[*i]).sum())
+                    .collect(),
+            ),
         }
     }
 
@@ -403,11 +405,6 @@ impl BoomOperator {
             s.sigma * dot(&self.b2, &s.v),
             dot(&self.b1, &s.w),
         )
-    }
-
-    /// Number of stepped coordinates.
-    pub fn coordinates(&self) -> usize {
-        self.b1.len()
     }
 
     /// Root offset, m.

@@ -411,18 +411,9 @@ impl LinearModel {
         let o = self.boom_start + side * self.boom_dofs;
         let mesh = &self.mesh;
         let s = (y.abs() - yr).min(mesh.length);
-        let h = mesh.element_length();
-        let e = ((s / h).floor() as usize).min(mesh.elements - 1);
-        let xi = ((s - e as f64 * h) / h).clamp(0.0, 1.0);
-        let (x2, x3) = (xi * xi, xi * xi * xi);
-        let shape = [
-            1.0 - 3.0 * x2 + 2.0 * x3,
-            h * (xi - 2.0 * x2 + x3),
-            3.0 * x2 - 2.0 * x3,
-            h * (x3 - x2),
-        ];
+        let (dofs, shape) = mesh.point_shape(s);
         let mut fe = vec![0.0; mesh.dofs()];
-        for (k, dof) in mesh.element_dofs(e).into_iter().enumerate() {
+        for (k, dof) in dofs.into_iter().enumerate() {
             if let Some(i) = dof {
                 fe[i] = shape[k];
             }

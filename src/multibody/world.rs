@@ -61,7 +61,7 @@
 
 use rapier3d_f64::prelude::*;
 
-use super::boom::{BoomOperator, BoomState};
+use super::boom::{BoomOperator, BoomState, DeflectionRow};
 use super::chain::{
     solve, Chain, Gen, CARRIER, CHASSIS, FRAME, FRAME_HEAVE, FRAME_ROLL, HEAVE, NQ, PITCH, ROLL,
 };
@@ -697,36 +697,9 @@ pub struct AxisSampler {
 struct AxisPoint {
     y: f64,
     /// Boom (0 left, 1 right) and its deflection row; `None` inside the centre section.
-    boom: Option<(usize, AxisRow)>,
+    boom: Option<(usize, DeflectionRow)>,
     /// Static deflection there (the datum), m.
     datum: f64,
-}
-
-/// A deflection row on the stepped coordinates.
-#[derive(Debug, Clone)]
-enum AxisRow {
-    /// Every coordinate in order (a modal boom's row).
-    Dense(Vec<f64>),
-    /// `(index, coefficient)` (the FE DOFs of one element).
-    Sparse(Vec<(usize, f64)>),
-}
-
-impl AxisRow {
-    fn new(row: Vec<(usize, f64)>, coordinates: usize) -> Self {
-        let dense = row.len() == coordinates && row.iter().enumerate().all(|(i, (k, _))| i == *k);
-        if dense {
-            AxisRow::Dense(row.into_iter().map(|(_, c)| c).collect())
-        } else {
-            AxisRow::Sparse(row)
-        }
-    }
-
-    fn apply(&self, w: &[f64]) -> f64 {
-        match self {
-            AxisRow::Dense(row) => row.iter().zip(w).map(|(c, w)| c * w).sum(),
-            AxisRow::Sparse(row) => row.iter().map(|(k, c)| c * w[*k]).sum(),
-        }
-    }
 }
 
 impl AxisSampler {
@@ -749,7 +722,7 @@ impl AxisSampler {
                 let datum = boom.deflection_at(&world.static_deflection, s);
                 AxisPoint {
                     y,
-                    boom: Some((i, AxisRow::new(boom.deflection_row(s), boom.coordinates()))),
+                    boom: Some((i, boom.deflection_row(s))),
                     datum,
                 }
             })

@@ -11,31 +11,7 @@ use super::spec::Case;
 use crate::error::{Error, NumericalError};
 use crate::multibody::drive::{self, DriveOptions, TerrainChoice};
 use crate::multibody::{Layout, LayoutOptions};
-
-/// The wheels in row order (the names of `summary.json`'s `wheels`).
-pub const WHEELS: [&str; 4] = ["front_left", "front_right", "rear_left", "rear_right"];
-
-/// One wheel's row cells.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct WheelMetrics {
-    /// Peak total tyre force, N.
-    pub peak_force_n: f64,
-    /// Time without road contact (force zero), s.
-    pub airborne_s: f64,
-}
-
-/// What a drive row reports for one case (SI).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct DriveMetrics {
-    /// Left tip, absolute vertical displacement from static equilibrium: `[max, min]`, m.
-    pub tip_left_m: [f64; 2],
-    /// Right tip, the same, m.
-    pub tip_right_m: [f64; 2],
-    /// Chassis roll `[max, min]`, rad (positive raises the left side).
-    pub roll_rad: [f64; 2],
-    /// The wheels in [`WHEELS`] order.
-    pub wheels: [WheelMetrics; 4],
-}
+use crate::output::{DriveMetrics, WheelMetrics, WHEELS};
 
 /// Settings of a drive sweep that no list varies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -114,13 +114,13 @@ pub fn merge_shards(dir: &Path) -> Result<MergeReport, Error> {
         .lines()
         .find_map(|l| l.strip_prefix("method = "))
         .unwrap_or("closed-form");
-    let columns = super::row::columns_of(method).ok_or_else(|| {
+    let columns = crate::output::columns_of(method).ok_or_else(|| {
         refuse(
             &dir.join(Shard { index: 0, count: n }.spec_name(true)),
             format!("unknown method {method:?}"),
         )
     })?;
-    let header = super::row::header_of(columns);
+    let header = crate::output::header_of(columns);
     let mut readers = Vec::with_capacity(n as usize);
     let mut expected_header = csv::ByteRecord::new();
     csv::ReaderBuilder::new()
@@ -160,7 +160,7 @@ pub fn merge_shards(dir: &Path) -> Result<MergeReport, Error> {
                 path: out_path.clone(),
                 source,
             })?;
-            Some(super::row::csv_writer(w))
+            Some(crate::output::csv_writer(w))
         } else {
             None
         };

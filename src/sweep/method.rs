@@ -11,7 +11,7 @@
 //!   cascade's root motion ([`crate::fe::simulate::simulate`]), stepped by the integrator of
 //!   the request, or by modal superposition; a case's `elements` replaces the request's.
 //! - [`SweepMethod::Drive`]: the flexible multibody sprayer ([`super::drive`]), its own row
-//!   ([`super::row::DRIVE_COLUMNS`]).
+//!   ([`crate::output::DRIVE_COLUMNS`]).
 //!
 //! The streaming, ordering, sharding and merging code is the same for every method.
 
@@ -21,21 +21,9 @@ use crate::excitation::{Excitation, RectangularPulse};
 use crate::fe::{FeRequest, Solver};
 use crate::metrics::{self, Extrema};
 
-use super::drive::{solve_drive, DriveMetrics, DriveSweep};
+use super::drive::{solve_drive, DriveSweep};
 use super::spec::{Case, MethodFamily};
-
-/// The metrics a sweep row reports for one case (SI).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CaseMetrics {
-    /// Absolute tip displacement y2 + w(L), m.
-    pub tip_abs: Extrema,
-    /// Tip deflection relative to the root w(L), m (only its extreme values are reported).
-    pub tip_rel: Extrema,
-    /// Dominant period of the absolute tip motion, s.
-    pub period_s: Option<f64>,
-    /// Settling time of the absolute tip (5 % band), s.
-    pub settling_time_s: Option<f64>,
-}
+use crate::output::{CaseMetrics, DriveMetrics};
 
 /// How each case of a sweep is solved.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -13,17 +13,18 @@ mod shard;
 mod spec;
 mod stream;
 
-pub use drive::{
-    check_drive_case, drive_options, solve_drive, DriveMetrics, DriveSweep, WheelMetrics, WHEELS,
-};
+pub use drive::{check_drive_case, drive_options, solve_drive, DriveSweep};
 pub use drive_axes::{
     BoomModesEntry, DriveAxes, DriveCase, RoadCase, DEFAULT_ISO_CLASS, DEFAULT_SEED,
 };
 pub use merge::{merge_shards, MergeReport};
-pub use method::{CaseMetrics, CaseOutcome, Scratch, SweepMethod};
+pub use method::{CaseOutcome, Scratch, SweepMethod};
 pub use output::{check_existing, open_output, OpenedOutput, SPEC_MAX_BYTES};
-pub use row::{
-    columns_of, header, header_of, write_outcome, write_row, COLUMNS, DRIVE_COLUMNS, FE_COLUMNS,
+pub use row::{write_outcome, write_row};
+// the sweep's table and its metrics rows live with the other tables in `output`
+pub use crate::output::{
+    columns_of, csv_writer, header, header_of, CaseMetrics, DriveMetrics, WheelMetrics, COLUMNS,
+    DRIVE_COLUMNS, FE_COLUMNS, WHEELS,
 };
 pub use shard::Shard;
 pub use spec::{Case, MethodFamily, NamedSection, SweepFile, SweepSpec, MAX_CASES};

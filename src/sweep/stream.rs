@@ -161,7 +161,7 @@ pub fn run_streaming(
                         min: f64::INFINITY,
                         error: None,
                     };
-                    let mut w = super::row::csv_writer(&mut chunk.rows);
+                    let mut w = crate::output::csv_writer(&mut chunk.rows);
                     for position in from..to {
                         spec.fill_case(s.shard.case_index(position), &mut case);
                         match s

@@ -291,7 +291,7 @@ pub enum SolverArg {
     Newmark,
     /// HHT-alpha (see --hht-alpha), step = --dt.
     Hht,
-    /// diffsol ESDIRK34, adaptive, rtol 1e-8 (output sampled every --dt).
+    /// diffsol ESDIRK34, adaptive, rtol 1e-9 (output sampled every --dt).
     Diffsol,
     /// Modal superposition, exact per mode (one-way only; the sweep fast path).
     Modal,

@@ -124,6 +124,15 @@ pub enum NumericalError {
         /// What to do instead.
         hint: String,
     },
+    /// A run that spent its work budget (it would have run far longer than the budget allows)
+    /// was stopped, with what it did and what it would need.
+    #[error("{what} was stopped at its work budget: {detail}")]
+    OverWorkBudget {
+        /// What was run.
+        what: String,
+        /// Work done, time reached and the estimate for the whole run.
+        detail: String,
+    },
     /// A root or fit did not converge.
     #[error("{what} did not converge: {detail}")]
     NoConvergence {

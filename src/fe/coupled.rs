@@ -114,12 +114,18 @@ pub fn coupled_system(
     damping.add(axle, root, -p.suspension_damping);
     let mut load = vec![0.0; n];
     load[axle] = 1.0;
+    // both booms, then the root and the axle (displacements)
+    let boom_lengths = boom.beam.mesh.dof_lengths();
+    let mut dof_lengths = boom_lengths.clone();
+    dof_lengths.extend(boom_lengths);
+    dof_lengths.extend([1.0, 1.0]);
     Ok((
         LinearDynamics {
             mass,
             damping,
             stiffness,
             load,
+            dof_lengths,
         },
         CoupledLayout {
             boom_dofs: nb,

@@ -57,6 +57,16 @@ impl BeamMesh {
         2 * self.elements
     }
 
+    /// The length per unit of each free DOF, m: 1 for a deflection (m), the element length h
+    /// for a rotation (rad: the deflection it makes over one element). The adaptive
+    /// reference states each DOF's absolute tolerance through it.
+    pub fn dof_lengths(&self) -> Vec<f64> {
+        let h = self.element_length();
+        (0..self.dofs())
+            .map(|i| if i % 2 == 0 { 1.0 } else { h })
+            .collect()
+    }
+
     /// Index of the tip deflection `w(L)`.
     pub fn tip_dof(&self) -> usize {
         2 * self.elements - 2

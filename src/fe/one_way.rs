@@ -18,5 +18,6 @@ pub fn one_way_system(boom: &DampedBoom) -> LinearDynamics {
         damping: boom.damping.clone(),
         stiffness: boom.beam.stiffness.clone(),
         load: boom.beam.rigid_inertia.iter().map(|r| -r).collect(),
+        dof_lengths: boom.beam.mesh.dof_lengths(),
     }
 }

@@ -19,6 +19,10 @@ pub struct LinearDynamics {
     pub stiffness: super::SymmetricProfile,
     /// Load shape b (per unit input).
     pub load: Vec<f64>,
+    /// Length per unit of each DOF, m: 1 for a displacement, the element length for a
+    /// rotation ([`super::BeamMesh::dof_lengths`]); it scales the adaptive reference's
+    /// absolute tolerance per DOF.
+    pub dof_lengths: Vec<f64>,
 }
 
 impl LinearDynamics {

@@ -93,6 +93,7 @@ impl PeerProblem {
     /// `M u'' + C u' + K u = -(M_ff r) s(t)`.
     pub fn system(&self) -> LinearDynamics {
         let beam = Self::cantilever().mesh(self.elements).assemble();
+        let dof_lengths = beam.mesh.dof_lengths();
         let n = beam.mass.order();
         let r: Vec<f64> = (0..n).map(|i| if i % 2 == 0 { 1.0 } else { 0.0 }).collect();
         let mut load = vec![0.0; n];
@@ -102,6 +103,7 @@ impl PeerProblem {
             mass: beam.mass,
             stiffness: beam.stiffness,
             load,
+            dof_lengths,
         }
     }
 

@@ -147,7 +147,7 @@ pub fn solvers_and_coupling(model: &Model) -> Result<Section, Error> {
     for (name, solver) in [
         ("Newmark (average acceleration), dt = 1 ms", Solver::Newmark),
         ("HHT-alpha (default alpha), dt = 1 ms", Solver::hht()),
-        ("diffsol ESDIRK34, rtol 1e-8", Solver::diffsol()),
+        ("diffsol ESDIRK34, rtol 1e-9", Solver::diffsol()),
     ] {
         let (_, f) = cases::run_both(
             model,

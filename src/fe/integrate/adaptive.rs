@@ -39,25 +39,49 @@ use crate::excitation::PiecewiseLinear;
 use crate::fe::system::LinearDynamics;
 
 /// Relative tolerance of the reference runs.
-pub const REFERENCE_RTOL: f64 = 1e-8;
+pub const REFERENCE_RTOL: f64 = 1e-9;
 
-/// Absolute tolerance on every state (m, rad, m/s, rad/s): below the rtol share of any
-/// physical motion here (tips of order 0.1 m, root of order 0.01 m).
+/// Absolute tolerance of a displacement state, m: below the rtol share of any physical motion
+/// here (tips of order 0.1 m, root of order 0.01 m). Each state's own ([`state_atol`]) is
+/// this displacement in its units: a rotation's over its DOF length (the element length h),
+/// a velocity's per output step dt.
 pub const REFERENCE_ATOL: f64 = 1e-11;
+
+/// The absolute tolerance of every state `[stages; u; v]` of the first-order form: the
+/// displacement floor [`REFERENCE_ATOL`] `A` expressed in each state's unit, `A` for a
+/// stage or boom displacement (m), `A / h` for a rotation (rad, `h` its DOF length,
+/// [`LinearDynamics::dof_lengths`]) and `A / dt` for a velocity (m/s, rad/s: that
+/// displacement per output step).
+///
+/// Why not `A` on every state, in whatever unit: with 1e-11 as a velocity or a rotation the
+/// floor lay below the rounding noise of the stiff rows on fine meshes (the noise of
+/// `M^-1 K u` grows with the mesh as `K`'s largest eigenvalue, about `N^4`), and the error
+/// test shortened the steps without bound. Measured on 0.5 s of the default pulse (release,
+/// `diagnose_diffsol_cost`), steps with a uniform 1e-11 / with these: 1945 / 1045 at 400
+/// elements, 34 335 / 953 at 800, 10 174 with these at 2000.
+pub fn state_atol(system: &LinearDynamics, stage_states: usize, dt: f64) -> Vec<f64> {
+    let a = REFERENCE_ATOL;
+    let mut atol = Vec::with_capacity(stage_states + 2 * system.dofs());
+    // the stages [y1, v1, z2, u2] keep `a` (their rows are well conditioned; `a / dt` on
+    // v1 and u2 doubled the tip's error against a tight run)
+    atol.extend((0..stage_states).map(|_| a));
+    atol.extend(system.dof_lengths.iter().map(|h| a / h));
+    atol.extend(system.dof_lengths.iter().map(|h| a / (h * dt)));
+    atol
+}
 
 /// Largest number of adaptive steps before giving up.
 pub const MAX_ADAPTIVE_STEPS: usize = 5_000_000;
 
 /// Largest work of one adaptive run, in accepted steps times states. Measured (release
-/// build, default run of 5 s): 400 elements take 10 008 steps of 1604 states in 4.25 s of
-/// CPU (0.26 us per step and state, 1.6e7, a sixteenth of the budget); a run that spends the
-/// budget stops after 94 s of CPU at 1000 elements, 181 s at 2000 and 237 s at 5000 (the
-/// cost per step and state rises with the mesh: more Newton iterations and factorisations per
-/// step). The step count rises steeply above about 400 elements (0.5 s of the pulse: 1945
-/// steps at 400 elements, 3531 at 500, 7683 at 600, 18 617 at 700, 34 335 at 800, with Newton
-/// failures from 700 on; the absolute tolerance [`REFERENCE_ATOL`] sets them: 10 214 steps at
-/// 800 elements with 1e-10, 3059 with 1e-9), so a run that would take hours is stopped with
-/// the count and an estimate instead of running silently.
+/// build, `boomdyn run --method fe --solver diffsol`, default run of 5 s, with the per-state
+/// tolerances of [`state_atol`] at rtol 1e-9): 400 elements in 3.0 s wall, 1000 in 10.2 s,
+/// 1500 in 25.9 s; 2000 and 5000 spend the budget and stop after 75 and 79 s of CPU. The
+/// step count per 0.5 s of the pulse stays near 1300 up to 1000 elements and then rises
+/// (4930 at 1500, 15 083 at 2000: the rounding noise of the stiff rows grows as `N^4`), so a
+/// run that would take hours is stopped with the count and an estimate instead of running
+/// silently. (With a uniform atol of 1e-11 and rtol 1e-8 the count rose from 400 elements
+/// on: 1945 at 400, 34 335 at 800, and 1000 elements stopped after 94 s.)
 pub const MAX_ADAPTIVE_WORK: u64 = 250_000_000;
 
 /// Largest memory the adaptive reference may take, bytes (2 GiB, the command-line budget).
@@ -152,13 +176,13 @@ fn over_work(
     } else {
         "an unknown number of steps".into()
     };
-    NumericalError::NoConvergence {
+    NumericalError::OverWorkBudget {
         what: format!("the adaptive (diffsol) reference with {nstates} states"),
         detail: format!(
-            "stopped after {steps} steps at t = {t_now:.4} s of {t_end} s: the work budget of \
-             {max_work} steps x states (a few minutes of CPU) is spent, and the whole run would \
-             need {estimate}; on fine meshes the error test at atol {REFERENCE_ATOL:e} makes \
-             the steps short: use fewer elements (up to about 500) or the Newmark or HHT solver"
+            "after {steps} steps at t = {t_now:.4} s of {t_end} s the budget of {max_work} \
+             steps x states (a few minutes of CPU) is spent, and the whole run would need \
+             {estimate}; the adaptive steps shorten with the mesh: use fewer elements (up to \
+             about 1500 for 5 s) or the Newmark, HHT or modal solver"
         ),
     }
 }
@@ -212,7 +236,7 @@ pub fn integrate_adaptive_within(
     let equations = FirstOrderEquations::new(system, stages.as_ref())?;
     let problem = OdeBuilder::<SparseMatrix>::new()
         .rtol(rtol)
-        .atol([REFERENCE_ATOL])
+        .atol(state_atol(system, ns, dt))
         .h0(dt)
         .build_from_eqn(equations);
     let mut problem = problem.map_err(|e| diffsol_error(0.0, 0, e))?;

@@ -411,6 +411,7 @@ mod tests {
             mass: banded(n, bandwidth, 2.0, 0.3),
             damping: banded(n, bandwidth, 0.5, 0.7),
             stiffness: banded(n, bandwidth, 40.0, 1.1),
+            dof_lengths: vec![1.0; n],
             load: (0..n)
                 .map(|i| {
                     if i % 3 == 2 {

@@ -1,6 +1,7 @@
 //! Cost of the adaptive (diffsol) reference: its work budget (issue 11, item 2: 400 elements
-//! took 4 s, 800 took 130 s, 1000 did not finish in 9 min, because the number of steps rises
-//! steeply above about 400 elements), and a diagnostic that prints diffsol's counters.
+//! took 4 s, 800 took 130 s, 1000 did not finish in 9 min, because with a uniform atol the
+//! number of steps rose steeply above about 400 elements; with the per-state atol it stays
+//! flat to 1000), and a diagnostic that prints diffsol's counters.
 
 use boomdyn::closed_form::CascadeParameters;
 use boomdyn::error::NumericalError;
@@ -92,11 +93,11 @@ fn diffsol_work_budget_stops_a_long_run_with_the_count_and_an_estimate() {
     .unwrap_err();
     let message = err.to_string();
     assert!(
-        matches!(err, NumericalError::NoConvergence { .. }),
+        matches!(err, NumericalError::OverWorkBudget { .. }),
         "{message}"
     );
     for needle in [
-        "stopped after",
+        "stopped at its work budget: after",
         "steps x states",
         "would need about",
         "fewer elements",
@@ -109,6 +110,23 @@ fn diffsol_work_budget_stops_a_long_run_with_the_count_and_an_estimate() {
             .unwrap();
     assert_eq!(within.dofs, full.dofs);
     assert_eq!(within.statistics, full.statistics);
+}
+
+/// The per-state absolute tolerance keeps the step count flat with the mesh: with one atol of
+/// 1e-11 on every state the 0.5 s pulse took 1666 steps at 100 elements and 7683 at 600
+/// (4.6x, rounding noise of the stiff rows meeting the floor); with `state_atol` 1365 and
+/// 1216 (release). Bound: 1.5x, far below the old 4.6x and above the count's variation
+/// between meshes where the noise is below the floor (1203-1439 steps from 100 to 1000
+/// elements, release).
+#[test]
+fn adaptive_steps_stay_flat_up_to_600_elements() {
+    let coarse = statistics(100, DURATION_S);
+    let fine = statistics(600, DURATION_S);
+    assert!(
+        (fine.steps as f64) < 1.5 * coarse.steps as f64,
+        "600 elements: {fine:?}; 100 elements: {coarse:?}"
+    );
+    assert_eq!(fine.newton_failures, 0, "{fine:?}");
 }
 
 #[test]

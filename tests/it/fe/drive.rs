@@ -87,6 +87,7 @@ fn unstable_oscillator() -> LinearDynamics {
         damping: one(0.0),
         stiffness: one(-100.0),
         load: vec![1.0],
+        dof_lengths: vec![1.0],
     }
 }
 

@@ -36,6 +36,7 @@ fn modal_energies(parameters: NewmarkParameters) -> (f64, f64) {
     let u0: Vec<f64> = (0..n).map(|i| phi1[i] / w1 + phih[i] / wh).collect();
     let mass = a.mass.clone();
     let system = LinearDynamics {
+        dof_lengths: a.mesh.dof_lengths(),
         damping: a.mass.zeros_like(),
         mass: a.mass,
         stiffness: a.stiffness,

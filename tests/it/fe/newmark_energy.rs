@@ -22,6 +22,7 @@ fn undamped_energy_drift_over_100_periods() {
         mass: assembled.mass,
         stiffness: assembled.stiffness,
         load: vec![0.0; mesh.dofs()],
+        dof_lengths: mesh.dof_lengths(),
     };
     let dt = 1e-3;
     let period = 2.0 * std::f64::consts::PI / beam.angular_frequency(1);

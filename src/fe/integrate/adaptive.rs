@@ -75,8 +75,9 @@ pub const MAX_ADAPTIVE_STEPS: usize = 5_000_000;
 
 /// Largest work of one adaptive run, in accepted steps times states. Measured (release
 /// build, `boomdyn run --method fe --solver diffsol`, default run of 5 s, with the per-state
-/// tolerances of [`state_atol`] at rtol 1e-9): 400 elements in 3.0 s wall, 1000 in 10.2 s,
-/// 1500 in 25.9 s; 2000 and 5000 spend the budget and stop after 75 and 79 s of CPU. The
+/// tolerances of [`state_atol`] at rtol 1e-9): 400 elements in 3.0 s wall, 1000 in 7.4-10.2 s,
+/// 1500 in 24.7-25.9 s; 2000 and 5000 would spend the budget in 75 and 79 s of CPU (the
+/// projection, [`PROJECTION_STOP_FACTOR`], stops them after 21.7 and 2.5 s). The
 /// step count per 0.5 s of the pulse stays near 1300 up to 1000 elements and then rises
 /// (4930 at 1500, 15 083 at 2000: the rounding noise of the stiff rows grows as `N^4`), so a
 /// run that would take hours is stopped with the count and an estimate instead of running
@@ -160,13 +161,27 @@ fn diffsol_error(time: f64, step: usize, e: impl std::fmt::Display) -> Numerical
     }
 }
 
-/// The error of a run that spent its work budget at `t_now` of `t_end`.
+/// A run is checked against its projection once it has spent this share of its work budget
+/// (1/50): from then on, every step.
+pub const PROJECTION_CHECK_FRACTION: f64 = 0.02;
+
+/// A run whose projected work (its steps so far scaled to the whole duration, times the
+/// states) exceeds this multiple of the budget is stopped at once, not when the budget is
+/// spent. 4: the steps are shortest in the pulse and the first peaks, so a projection from
+/// the early part overestimates; 1500 elements, which finish within the budget, project to
+/// at most 1.32 budgets (measured, 5 s default run; 1000 elements 0.25), and 2000 and 5000
+/// elements, which cannot finish, to more than 4 within 22 s and 2.5 s (release).
+pub const PROJECTION_STOP_FACTOR: f64 = 4.0;
+
+/// The error of a run stopped at `t_now` of `t_end` after `steps` steps: it spent its work
+/// budget, or (`projected`) its projection exceeds [`PROJECTION_STOP_FACTOR`] budgets.
 fn over_work(
     steps: usize,
     nstates: usize,
     t_now: f64,
     t_end: f64,
     max_work: u64,
+    projected: bool,
 ) -> NumericalError {
     let estimate = if t_now > 0.0 {
         format!(
@@ -176,13 +191,23 @@ fn over_work(
     } else {
         "an unknown number of steps".into()
     };
+    let why = if projected {
+        format!(
+            "the whole run would need {estimate}, more than {PROJECTION_STOP_FACTOR} times the \
+             budget of {max_work} steps x states (a few minutes of CPU)"
+        )
+    } else {
+        format!(
+            "the budget of {max_work} steps x states (a few minutes of CPU) is spent, and the \
+             whole run would need {estimate}"
+        )
+    };
     NumericalError::OverWorkBudget {
         what: format!("the adaptive (diffsol) reference with {nstates} states"),
         detail: format!(
-            "after {steps} steps at t = {t_now:.4} s of {t_end} s the budget of {max_work} \
-             steps x states (a few minutes of CPU) is spent, and the whole run would need \
-             {estimate}; the adaptive steps shorten with the mesh: use fewer elements (up to \
-             about 1500 for 5 s) or the Newmark, HHT or modal solver"
+            "after {steps} steps at t = {t_now:.4} s of {t_end} s {why}; the adaptive steps \
+             shorten with the mesh: use fewer elements (up to about 1500 for 5 s) or the \
+             Newmark, HHT or modal solver"
         ),
     }
 }
@@ -201,8 +226,9 @@ pub fn integrate_adaptive(
 }
 
 /// [`integrate_adaptive`] with a work budget of `max_work` accepted steps times states: a
-/// run that spends it stops with [`NumericalError::NoConvergence`], naming the steps taken,
-/// the time reached and an estimate of the steps the whole run would take.
+/// run that spends it, or whose projection passes [`PROJECTION_STOP_FACTOR`] budgets, stops
+/// with [`NumericalError::OverWorkBudget`], naming the steps taken, the time reached and an
+/// estimate of the steps the whole run would take.
 pub fn integrate_adaptive_within(
     system: &LinearDynamics,
     drive: AdaptiveDrive<'_>,
@@ -288,8 +314,29 @@ pub fn integrate_adaptive_within(
                 .map_err(|e| diffsol_error(solver.state().t, next_k, e))?;
             internal_steps += 1;
             let t_now = solver.state().t;
-            if (internal_steps as u64).saturating_mul(nstates as u64) > max_work {
-                return Err(over_work(internal_steps, nstates, t_now, t_end, max_work));
+            let work = (internal_steps as u64).saturating_mul(nstates as u64);
+            if work > max_work {
+                return Err(over_work(
+                    internal_steps,
+                    nstates,
+                    t_now,
+                    t_end,
+                    max_work,
+                    false,
+                ));
+            }
+            if work as f64 > PROJECTION_CHECK_FRACTION * max_work as f64
+                && t_now > 0.0
+                && work as f64 * t_end / t_now > PROJECTION_STOP_FACTOR * max_work as f64
+            {
+                return Err(over_work(
+                    internal_steps,
+                    nstates,
+                    t_now,
+                    t_end,
+                    max_work,
+                    true,
+                ));
             }
             while next_k <= steps && (next_k as f64 * dt) <= t_now * (1.0 + 1e-14) {
                 let tk = (next_k as f64 * dt).min(t_now);

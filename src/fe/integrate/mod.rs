@@ -25,8 +25,8 @@ pub(crate) mod stepper;
 pub use adaptive::{
     integrate_adaptive, integrate_adaptive_within, sparse_reference_bytes, state_atol,
     AdaptiveDrive, AdaptiveResponse, AdaptiveStatistics, ADAPTIVE_MEMORY_BUDGET_BYTES,
-    BYTES_PER_STATE, BYTES_PER_STORED_ENTRY, MAX_ADAPTIVE_STEPS, MAX_ADAPTIVE_WORK, REFERENCE_ATOL,
-    REFERENCE_RTOL,
+    BYTES_PER_STATE, BYTES_PER_STORED_ENTRY, MAX_ADAPTIVE_STEPS, MAX_ADAPTIVE_WORK,
+    PROJECTION_CHECK_FRACTION, PROJECTION_STOP_FACTOR, REFERENCE_ATOL, REFERENCE_RTOL,
 };
 pub use drive::drive;
 pub use first_order::FirstOrderEquations;

@@ -94,6 +94,41 @@ fn item2_a_run_over_the_memory_budget_is_refused_naming_the_memory() {
     assert_eq!(coarse.status.code(), Some(0), "{}", stderr(&coarse));
 }
 
+/// Item 2, time: the diffsol reference on 5000 elements (the case; its adaptive steps
+/// shorten with the mesh) is stopped as soon as its projected work passes 4 budgets (after 2 %
+/// of the budget: about 2.5 s in a release build), exit 1, with the steps, the estimate and
+/// what to do instead; no output folder is written.
+#[test]
+fn item2_a_diffsol_run_that_cannot_finish_is_stopped_early_with_its_estimate() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = boomdyn(
+        &[
+            "run",
+            "--method",
+            "fe",
+            "--solver",
+            "diffsol",
+            "--elements",
+            "5000",
+            "--out",
+            "o",
+        ],
+        dir.path(),
+    );
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    for needle in [
+        "stopped at its work budget",
+        "steps at t =",
+        "would need about",
+        "more than 4 times the budget",
+        "fewer elements",
+    ] {
+        assert!(err.contains(needle), "{needle:?} not in {err}");
+    }
+    assert!(!dir.path().join("o").exists(), "no partial output");
+}
+
 #[test]
 fn item4_a_record_outside_the_window_is_refused_and_record_start_zero_shifts_it() {
     let dir = tempfile::tempdir().unwrap();

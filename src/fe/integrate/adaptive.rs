@@ -57,8 +57,9 @@ pub const REFERENCE_ATOL: f64 = 1e-11;
 /// floor lay below the rounding noise of the stiff rows on fine meshes (the noise of
 /// `M^-1 K u` grows with the mesh as `K`'s largest eigenvalue, about `N^4`), and the error
 /// test shortened the steps without bound. Measured on 0.5 s of the default pulse (release,
-/// `diagnose_diffsol_cost`), steps with a uniform 1e-11 / with these: 1945 / 1045 at 400
-/// elements, 34 335 / 953 at 800, 10 174 with these at 2000.
+/// `diagnose_diffsol_cost`), steps with a uniform 1e-11 at rtol 1e-8 / with these at rtol
+/// 1e-9 ([`REFERENCE_RTOL`], which keeps the tip's accuracy): 1945 / 1321 at 400 elements,
+/// 34 335 / 1203 at 800, - / 15 083 at 2000.
 pub fn state_atol(system: &LinearDynamics, stage_states: usize, dt: f64) -> Vec<f64> {
     let a = REFERENCE_ATOL;
     let mut atol = Vec::with_capacity(stage_states + 2 * system.dofs());
@@ -194,11 +195,11 @@ fn over_work(
     let why = if projected {
         format!(
             "the whole run would need {estimate}, more than {PROJECTION_STOP_FACTOR} times the \
-             budget of {max_work} steps x states (a few minutes of CPU)"
+             budget of {max_work} steps x states (75-80 s of CPU at 2000-5000 elements)"
         )
     } else {
         format!(
-            "the budget of {max_work} steps x states (a few minutes of CPU) is spent, and the \
+            "the budget of {max_work} steps x states (75-80 s of CPU at 2000-5000 elements) is spent, and the \
              whole run would need {estimate}"
         )
     };

@@ -6,7 +6,7 @@
 //!   kernels (the reference the banded kernels replace);
 //! - `peer_transient_5s/*`: the peers' problem (`boomdyn::reference::PeerProblem`, the one
 //!   of benches/peers/common.py), 5000 Newmark steps, solve only (as the peers time it) and
-//!   with the set-up (assembly and factorisation); diffsol ESDIRK34 (rtol 1e-8) on it;
+//!   with the set-up (assembly and factorisation); diffsol ESDIRK34 (the reference rtol, `REFERENCE_RTOL`, and per-state atol) on it;
 //!   modal superposition (10 modes) over the same pulse (DampedBoom's own Rayleigh fit and
 //!   load);
 //! - `modal_analysis/N`: the damped boom's modal analysis and Rayleigh fit (assembly
@@ -153,7 +153,7 @@ fn peer_transient(c: &mut Criterion) {
     group.sample_size(10);
     let problem = PeerProblem { elements: 40 };
     let system = problem.system();
-    group.bench_function("diffsol_esdirk34_rtol1e-8/40", |b| {
+    group.bench_function("diffsol_esdirk34/40", |b| {
         b.iter(|| {
             integrate_adaptive(
                 &system,

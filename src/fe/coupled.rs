@@ -116,9 +116,7 @@ pub fn coupled_system(
     load[axle] = 1.0;
     // both booms, then the root and the axle (displacements)
     let boom_lengths = boom.beam.mesh.dof_lengths();
-    let mut dof_lengths = boom_lengths.clone();
-    dof_lengths.extend(boom_lengths);
-    dof_lengths.extend([1.0, 1.0]);
+    let dof_lengths = [boom_lengths.as_slice(), &boom_lengths, &[1.0, 1.0]].concat();
     Ok((
         LinearDynamics {
             mass,

@@ -107,18 +107,21 @@ pub struct DriveRow<'a> {
     pub metrics: &'a DriveMetrics,
 }
 
-/// The columns of `sweep.csv` for the closed form, in order.
-pub const COLUMNS: [&str; 18] = [
-    "case",
-    "section",
-    "speed_kmh",
-    "pulse_force_n",
+/// The first cells of every row: the case, its section and the speed.
+const CASE_COLUMNS: [&str; 3] = ["case", "section", "speed_kmh"];
+
+/// The swept model parameters, in the order [`RowCase`] lists them after the speed.
+const PARAMETER_COLUMNS: [&str; 6] = [
     "length_m",
     "area_m2",
     "second_moment_of_area_m4",
     "fixed_end_mass_kg",
     "suspension_stiffness_n_per_m",
     "suspension_damping_n_s_per_m",
+];
+
+/// The metrics of a closed-form or FE row ([`CaseMetrics`]).
+const BOOM_METRIC_COLUMNS: [&str; 8] = [
     "tip_abs_max_m",
     "tip_abs_t_max_s",
     "tip_abs_min_m",
@@ -129,25 +132,23 @@ pub const COLUMNS: [&str; 18] = [
     "settling_time_s",
 ];
 
+/// The columns of `sweep.csv` for the closed form, in order.
+pub const COLUMNS: [&str; 18] = join(&[
+    &CASE_COLUMNS,
+    &["pulse_force_n"],
+    &PARAMETER_COLUMNS,
+    &BOOM_METRIC_COLUMNS,
+]);
+
 /// The columns for `fe` and `fe-modal`: [`COLUMNS`] with `elements` (per boom) after the
 /// suspension damping.
-pub const FE_COLUMNS: [&str; 19] = with_elements(COLUMNS);
-
-/// `columns` with `elements` inserted after `suspension_damping_n_s_per_m` (index 9).
-const fn with_elements(columns: [&'static str; 18]) -> [&'static str; 19] {
-    let mut out = [""; 19];
-    let (mut i, mut j) = (0, 0);
-    while i < columns.len() {
-        if i == 10 {
-            out[j] = "elements";
-            j += 1;
-        }
-        out[j] = columns[i];
-        i += 1;
-        j += 1;
-    }
-    out
-}
+pub const FE_COLUMNS: [&str; 19] = join(&[
+    &CASE_COLUMNS,
+    &["pulse_force_n"],
+    &PARAMETER_COLUMNS,
+    &["elements"],
+    &BOOM_METRIC_COLUMNS,
+]);
 
 /// The columns for `drive`: the case (the model's swept parameters, elements and modes per
 /// boom, `boom_modes` empty for full FE; the road: `terrain` is `block`, `iso8608` or
@@ -156,40 +157,56 @@ const fn with_elements(columns: [&'static str; 18]) -> [&'static str; 19] {
 /// `boomdyn drive`: each absolute tip's extremes (vertical displacement from static
 /// equilibrium), the chassis roll's (positive raises the left side), each wheel's peak tyre
 /// force and the time it spent off the road.
-pub const DRIVE_COLUMNS: [&str; 32] = [
-    "case",
-    "section",
-    "speed_kmh",
-    "length_m",
-    "area_m2",
-    "second_moment_of_area_m4",
-    "fixed_end_mass_kg",
-    "suspension_stiffness_n_per_m",
-    "suspension_damping_n_s_per_m",
-    "elements",
-    "boom_modes",
-    "terrain",
-    "block_side",
-    "iso_class",
-    "seed",
-    "contact",
-    "coupling",
-    "roll_suspension",
-    "tip_left_abs_max_m",
-    "tip_left_abs_min_m",
-    "tip_right_abs_max_m",
-    "tip_right_abs_min_m",
-    "roll_max_rad",
-    "roll_min_rad",
-    "front_left_peak_force_n",
-    "front_left_airborne_s",
-    "front_right_peak_force_n",
-    "front_right_airborne_s",
-    "rear_left_peak_force_n",
-    "rear_left_airborne_s",
-    "rear_right_peak_force_n",
-    "rear_right_airborne_s",
-];
+pub const DRIVE_COLUMNS: [&str; 32] = join(&[
+    &CASE_COLUMNS,
+    &PARAMETER_COLUMNS,
+    &[
+        "elements",
+        "boom_modes",
+        "terrain",
+        "block_side",
+        "iso_class",
+        "seed",
+        "contact",
+        "coupling",
+        "roll_suspension",
+        "tip_left_abs_max_m",
+        "tip_left_abs_min_m",
+        "tip_right_abs_max_m",
+        "tip_right_abs_min_m",
+        "roll_max_rad",
+        "roll_min_rad",
+        "front_left_peak_force_n",
+        "front_left_airborne_s",
+        "front_right_peak_force_n",
+        "front_right_airborne_s",
+        "rear_left_peak_force_n",
+        "rear_left_airborne_s",
+        "rear_right_peak_force_n",
+        "rear_right_airborne_s",
+    ],
+]);
+
+/// The column groups `parts` one after the other; `N` must be their total length (checked
+/// when the constant is evaluated, at compile time).
+const fn join<const N: usize>(parts: &[&[&'static str]]) -> [&'static str; N] {
+    let mut out = [""; N];
+    let (mut p, mut j) = (0, 0);
+    while p < parts.len() {
+        let mut i = 0;
+        while i < parts[p].len() {
+            out[j] = parts[p][i];
+            i += 1;
+            j += 1;
+        }
+        p += 1;
+    }
+    assert!(
+        j == N,
+        "the column groups do not add up to the table's width"
+    );
+    out
+}
 
 /// The columns of a method, by the name its spec records (`method = NAME`).
 pub fn columns_of(method: &str) -> Option<&'static [&'static str]> {
@@ -221,6 +238,20 @@ pub fn header() -> Vec<u8> {
     header_of(&COLUMNS)
 }
 
+/// Writes one count cell (`None`: an empty cell); `cell` is a scratch string.
+fn count_cell<W: std::io::Write>(
+    w: &mut csv::Writer<W>,
+    n: Option<u64>,
+    cell: &mut String,
+) -> csv::Result<()> {
+    use std::fmt::Write as _;
+    cell.clear();
+    if let Some(n) = n {
+        write!(cell, "{n}").expect("writing to a String");
+    }
+    w.write_field(cell.as_bytes())
+}
+
 /// Writes one number cell (`None`: an empty cell); `cell` is a scratch string.
 fn number_cell<W: std::io::Write>(
     w: &mut csv::Writer<W>,
@@ -242,7 +273,7 @@ fn write_case_cells<W: std::io::Write>(
     pulse_force_n: Option<f64>,
     cell: &mut String,
 ) -> csv::Result<()> {
-    w.write_field(c.index.to_string())?;
+    count_cell(w, Some(c.index), cell)?;
     w.write_field(c.section)?;
     number_cell(w, Some(c.speed_kmh), cell)?;
     if let Some(f) = pulse_force_n {
@@ -269,7 +300,7 @@ pub fn write_boom_row<W: std::io::Write>(
 ) -> csv::Result<()> {
     write_case_cells(w, &row.case, Some(row.pulse_force_n), cell)?;
     if let Some(n) = row.elements {
-        w.write_field(n.to_string())?;
+        count_cell(w, Some(n as u64), cell)?;
     }
     let m = row.metrics;
     for x in [
@@ -294,8 +325,8 @@ pub fn write_drive_row<W: std::io::Write>(
     cell: &mut String,
 ) -> csv::Result<()> {
     write_case_cells(w, &row.case, None, cell)?;
-    w.write_field(row.elements.to_string())?;
-    w.write_field(row.boom_modes.map_or(String::new(), |n| n.to_string()))?;
+    count_cell(w, Some(row.elements as u64), cell)?;
+    count_cell(w, row.boom_modes.map(|n| n as u64), cell)?;
     for r in row.road {
         w.write_field(r)?;
     }

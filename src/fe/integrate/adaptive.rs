@@ -174,15 +174,39 @@ pub const PROJECTION_CHECK_FRACTION: f64 = 0.02;
 /// elements, which cannot finish, to more than 4 within 22 s and 2.5 s (release).
 pub const PROJECTION_STOP_FACTOR: f64 = 4.0;
 
-/// The error of a run stopped at `t_now` of `t_end` after `steps` steps: it spent its work
-/// budget, or (`projected`) its projection exceeds [`PROJECTION_STOP_FACTOR`] budgets.
+/// Why a run is stopped before its end.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum BudgetStop {
+    /// It spent its work budget.
+    Spent,
+    /// Its projection exceeds [`PROJECTION_STOP_FACTOR`] budgets.
+    Projected,
+}
+
+/// Whether a run that has done `work` (steps x states) by `t_now` of `t_end` must stop.
+fn budget_stop(work: u64, t_now: f64, t_end: f64, max_work: u64) -> Option<BudgetStop> {
+    if work > max_work {
+        return Some(BudgetStop::Spent);
+    }
+    let (work, budget) = (work as f64, max_work as f64);
+    if work > PROJECTION_CHECK_FRACTION * budget
+        && t_now > 0.0
+        && work * t_end / t_now > PROJECTION_STOP_FACTOR * budget
+    {
+        Some(BudgetStop::Projected)
+    } else {
+        None
+    }
+}
+
+/// The error of a run stopped at `t_now` of `t_end` after `steps` steps, for `stop`.
 fn over_work(
     steps: usize,
     nstates: usize,
     t_now: f64,
     t_end: f64,
     max_work: u64,
-    projected: bool,
+    stop: BudgetStop,
 ) -> NumericalError {
     let estimate = if t_now > 0.0 {
         format!(
@@ -192,7 +216,7 @@ fn over_work(
     } else {
         "an unknown number of steps".into()
     };
-    let why = if projected {
+    let why = if stop == BudgetStop::Projected {
         format!(
             "the whole run would need {estimate}, more than {PROJECTION_STOP_FACTOR} times the \
              budget of {max_work} steps x states (75-80 s of CPU at 2000-5000 elements)"
@@ -316,27 +340,14 @@ pub fn integrate_adaptive_within(
             internal_steps += 1;
             let t_now = solver.state().t;
             let work = (internal_steps as u64).saturating_mul(nstates as u64);
-            if work > max_work {
+            if let Some(stop) = budget_stop(work, t_now, t_end, max_work) {
                 return Err(over_work(
                     internal_steps,
                     nstates,
                     t_now,
                     t_end,
                     max_work,
-                    false,
-                ));
-            }
-            if work as f64 > PROJECTION_CHECK_FRACTION * max_work as f64
-                && t_now > 0.0
-                && work as f64 * t_end / t_now > PROJECTION_STOP_FACTOR * max_work as f64
-            {
-                return Err(over_work(
-                    internal_steps,
-                    nstates,
-                    t_now,
-                    t_end,
-                    max_work,
-                    true,
+                    stop,
                 ));
             }
             while next_k <= steps && (next_k as f64 * dt) <= t_now * (1.0 + 1e-14) {

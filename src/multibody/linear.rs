@@ -113,7 +113,7 @@ pub struct LinearModel {
 
 /// Wheel i's track (contract order: front_left, front_right, rear_left, rear_right).
 pub fn wheel_track(i: usize) -> Track {
-    if i % 2 == 0 {
+    if i.is_multiple_of(2) {
         Track::Left
     } else {
         Track::Right

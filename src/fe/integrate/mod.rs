@@ -16,6 +16,7 @@
 //! `first_order`.
 
 pub(crate) mod adaptive;
+pub(crate) mod band_step;
 pub(crate) mod drive;
 pub(crate) mod first_order;
 pub(crate) mod modal_stepper;

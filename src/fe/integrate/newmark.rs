@@ -22,11 +22,13 @@
 
 use serde::Serialize;
 
+use super::band_step::BandStep;
 use super::drive::drive;
 use super::stepper::FixedStepper;
 use crate::error::{InputError, NumericalError};
-use crate::fe::linalg::banded::{band_row_product, HALF_BANDWIDTH};
-use crate::fe::linalg::{BandVector, BandedBordered, BandedLdl, ProfileCholesky, SymmetricProfile};
+use crate::fe::linalg::{
+    BandVector, BandedBordered, BandedLdl, ProfileCholesky, SymmetricProfile, TwistedLdl,
+};
 use crate::fe::system::{LinearDynamics, SampledInput};
 
 /// Newmark/HHT parameters.
@@ -73,6 +75,8 @@ pub const DEFAULT_HHT_ALPHA: f64 = -0.1;
 #[derive(Debug, Clone)]
 #[allow(clippy::large_enum_variant)]
 enum Kernel {
+    /// Band without border rows: the twisted five-pass step of [`BandStep`].
+    Band { step: BandStep },
     /// Bordered band (contiguous, padded).
     Banded {
         damping: BandedBordered,
@@ -129,91 +133,42 @@ fn predict(u: &[f64], v: &[f64], a: &[f64], up: &mut [f64], vp: &mut [f64], c: [
     }
 }
 
-/// One step on a band without border rows, fused into two passes over the DOFs (bit for
-/// bit the unfused `predict`, `negated_pair_product`, `solve_in_place`, `update`: the same
-/// operations in the same order, only the loops merged):
-///
-/// 1. forward, `i = 0..n`: predict `u~, v~` at `i + 3` (kept in a 7-wide window, never
-///    stored), `r_i = c b_i - (C v~)_i - (K u~)_i`, the forward substitution
-///    `y_i = r_i - sum_k L(i,i-k) y_(i-k)`, stored scaled `y_i / D_ii`;
-/// 2. backward, `j = n-1..0`: `a+_j = y_j / D_jj - sum_k L(j+k,j) a+_(j+k)` and at once the
-///    corrector `u_j, v_j, a_j`.
-///
-/// So each matrix row, each factor row and each state entry is read once per pass, and the
-/// multiply-adds of the products and the corrector fill the latency of the substitutions'
-/// dependency chains.
-#[allow(clippy::too_many_arguments)]
-fn fused_band_step(
-    damping: &BandedBordered,
-    stiffness: &BandedBordered,
-    factor: &BandedLdl,
-    load: &[f64],
-    load_scale: f64,
-    state: (&mut [f64], &mut [f64], &mut [f64]),
-    work: &mut [f64],
-    predictor: [f64; 3],
-    corrector: [f64; 5],
-) {
-    let (u, v, a) = state;
-    let n = u.len();
-    let (c_rows, k_rows) = (damping.padded_rows(), stiffness.padded_rows());
-    let f = factor.padded_rows();
-    assert!(
-        v.len() == n
-            && a.len() == n
-            && load.len() == n
-            && work.len() == n
-            && c_rows.len() == n + HALF_BANDWIDTH
-            && k_rows.len() == n + HALF_BANDWIDTH
-            && f.len() == n + HALF_BANDWIDTH
-    );
-    type Row = [f64; HALF_BANDWIDTH + 1];
-    let four = |w: &[Row]| -> [Row; 4] { w.try_into().expect("windows of 4") };
-    let [cu1, cu2, cv] = predictor;
-    let predicted = |((u, v), a): ((&f64, &f64), &f64)| (u + cu1 * v + cu2 * a, v + cv * a);
-    // the predicted (u, v) at i + 3, zero past the band
-    let lead = HALF_BANDWIDTH.min(n);
-    let mut leads = u[lead..]
-        .iter()
-        .zip(&v[lead..])
-        .zip(&a[lead..])
-        .map(predicted)
-        .chain(std::iter::repeat((0.0, 0.0)));
-    // windows [i-3, .., i+3] of the predicted u and v, shifted in at the top of the loop
-    let mut up = [0.0; 2 * HALF_BANDWIDTH + 1];
-    let mut vp = [0.0; 2 * HALF_BANDWIDTH + 1];
-    for (d, p) in u[..lead]
-        .iter()
-        .zip(&v[..lead])
-        .zip(&a[..lead])
-        .map(predicted)
-        .enumerate()
+/// The band kernels for `S` when `C`, `K` and `S` are bands of half-bandwidth 3 (with at
+/// most a few border rows): the twisted five-pass step without border rows, else the
+/// bordered band's; `None` for any other shape.
+fn band_kernel(
+    system: &LinearDynamics,
+    s: &SymmetricProfile,
+    name: &str,
+) -> Result<Option<Kernel>, NumericalError> {
+    let (Some(damping), Some(stiffness)) = (
+        BandedBordered::from_profile(&system.damping),
+        BandedBordered::from_profile(&system.stiffness),
+    ) else {
+        return Ok(None);
+    };
+    if let Some(factor) = TwistedLdl::new(s, name)? {
+        if let Some(step) = BandStep::new(&damping, &stiffness, &system.load, factor) {
+            return Ok(Some(Kernel::Band { step }));
+        }
+    }
+    let Some(effective) = BandedLdl::new(s, name)? else {
+        return Ok(None);
+    };
+    if damping.band_rows() != effective.band_rows()
+        || stiffness.band_rows() != effective.band_rows()
     {
-        (up[HALF_BANDWIDTH + 1 + d], vp[HALF_BANDWIDTH + 1 + d]) = p;
+        return Ok(None);
     }
-    let (mut y3, mut y2, mut y1) = (0.0, 0.0, 0.0);
-    let rows = c_rows.windows(4).zip(k_rows.windows(4));
-    for (((w, l), fi), (cr, kr)) in work.iter_mut().zip(load).zip(&f[..n]).zip(rows) {
-        let (ul, vl) = leads.next().unwrap_or((0.0, 0.0));
-        up = [up[1], up[2], up[3], up[4], up[5], up[6], ul];
-        vp = [vp[1], vp[2], vp[3], vp[4], vp[5], vp[6], vl];
-        let r =
-            load_scale * l - band_row_product(&four(cr), &vp) - band_row_product(&four(kr), &up);
-        let y = r - fi[0] * y3 - fi[1] * y2 - fi[2] * y1;
-        (y3, y2, y1) = (y2, y1, y);
-        *w = y * fi[3];
-    }
-    let [dt, b1, b2, g1, g] = corrector;
-    let (mut x1, mut x2, mut x3) = (0.0, 0.0, 0.0);
-    let state = u.iter_mut().zip(v.iter_mut()).zip(a.iter_mut());
-    for (((uj, vj), aj), (w, fw)) in state.zip(work.iter().zip(f.windows(4))).rev() {
-        let fw = four(fw);
-        let an = w - fw[3][0] * x3 - fw[2][1] * x2 - fw[1][2] * x1;
-        (x3, x2, x1) = (x2, x1, an);
-        *uj += dt * *vj + b1 * *aj + b2 * an;
-        *vj += g1 * *aj + g * an;
-        *aj = an;
-    }
+    let (band, border) = (effective.band_rows(), s.order() - effective.band_rows());
+    Ok(Some(Kernel::Banded {
+        damping,
+        stiffness,
+        effective,
+        u_predicted: BandVector::zeros(band, border),
+        v_predicted: BandVector::zeros(band, border),
+        rhs: BandVector::zeros(band, border),
+    }))
 }
 
 impl NewmarkStepper {
@@ -254,31 +209,14 @@ impl NewmarkStepper {
         s = SymmetricProfile::combine(1.0, &s, cd, &system.damping);
         s = SymmetricProfile::combine(1.0, &s, kd, &system.stiffness);
         let name = "Newmark effective matrix M + g dt C + b dt^2 K";
-        let banded = (
-            BandedBordered::from_profile(&system.damping),
-            BandedBordered::from_profile(&system.stiffness),
-        );
-        let ldl = if allow_banded {
-            BandedLdl::new(&s, name)?
+        let banded = if allow_banded {
+            band_kernel(&system, &s, name)?
         } else {
             None
         };
-        let kernel = match (banded, ldl) {
-            ((Some(damping), Some(stiffness)), Some(effective))
-                if damping.band_rows() == effective.band_rows()
-                    && stiffness.band_rows() == effective.band_rows() =>
-            {
-                let (band, border) = (effective.band_rows(), n - effective.band_rows());
-                Kernel::Banded {
-                    damping,
-                    stiffness,
-                    effective,
-                    u_predicted: BandVector::zeros(band, border),
-                    v_predicted: BandVector::zeros(band, border),
-                    rhs: BandVector::zeros(band, border),
-                }
-            }
-            _ => Kernel::Profile {
+        let kernel = match banded {
+            Some(kernel) => kernel,
+            None => Kernel::Profile {
                 effective: s.cholesky(name)?,
                 u_predicted: vec![0.0; n],
                 v_predicted: vec![0.0; n],
@@ -340,6 +278,7 @@ impl NewmarkStepper {
         ];
         let (u, v, a) = (&mut self.u, &mut self.v, &mut self.a);
         match &mut self.kernel {
+            Kernel::Band { step } => step.step(load, (u, v, a), predictor, corrector),
             Kernel::Banded {
                 damping,
                 stiffness,
@@ -348,22 +287,6 @@ impl NewmarkStepper {
                 v_predicted,
                 rhs,
             } => {
-                if effective.border_rows() == 0 {
-                    fused_band_step(
-                        damping,
-                        stiffness,
-                        effective,
-                        &self.system.load,
-                        load,
-                        (u, v, a),
-                        rhs.band_mut(),
-                        predictor,
-                        corrector,
-                    );
-                    self.s = s_next;
-                    self.step_index += 1;
-                    return;
-                }
                 let band = effective.band_rows();
                 let (ub, uo) = u.split_at_mut(band);
                 let (vb, vo) = v.split_at_mut(band);
@@ -419,7 +342,7 @@ impl NewmarkStepper {
 
     /// Whether the step runs on the bordered-band kernels (else the profile ones).
     pub fn uses_banded_kernels(&self) -> bool {
-        matches!(self.kernel, Kernel::Banded { .. })
+        matches!(self.kernel, Kernel::Band { .. } | Kernel::Banded { .. })
     }
 
     /// Applies a jump `ds` of the input at the current time: the acceleration jumps by
@@ -528,6 +451,7 @@ pub fn integrate(
 
 #[cfg(test)]
 mod tests {
+    use super::super::band_step::SimdLevel;
     use super::*;
 
     fn band(n: usize, seed: f64) -> SymmetricProfile {
@@ -543,49 +467,78 @@ mod tests {
         a
     }
 
-    /// The fused pass pair is the unfused sequence (predict, pair product, solve, update)
-    /// with its loops merged: the same floating-point operations, so the same bits.
+    /// A band whose rows repeat with period 2 (a uniform mesh's, but for its last rows).
+    fn periodic_band(n: usize, seed: f64) -> SymmetricProfile {
+        let mut a = SymmetricProfile::zeros((0..n).map(|i| i.saturating_sub(3)).collect());
+        for i in 0..n {
+            let tip = if i + 2 >= n { 0.5 } else { 0.0 };
+            a.add(i, i, 6.0 + ((i % 2) as f64 * seed).cos() + tip);
+            for k in 1..=3 {
+                if i >= k {
+                    a.add(
+                        i,
+                        i - k,
+                        0.4 * ((i % 2) as f64 * 0.37 * seed + k as f64).sin(),
+                    );
+                }
+            }
+        }
+        a
+    }
+
+    /// The five-pass band step, at every instruction set this processor runs, is the
+    /// unfused sequence (predict, pair product, twisted solve, update): the same
+    /// floating-point operations, so the same bits, with the coefficients from memory or,
+    /// for the periodic blocks, from registers.
     #[test]
-    fn the_fused_band_step_is_the_unfused_sequence_bit_for_bit() {
-        for n in [1usize, 2, 3, 4, 7, 40] {
-            let (c, k, s) = (band(n, 0.7), band(n, 1.3), band(n, 2.1));
-            let (cb, kb) = (
-                BandedBordered::from_profile(&c).unwrap(),
-                BandedBordered::from_profile(&k).unwrap(),
-            );
-            let ldl = BandedLdl::new(&s, "S").unwrap().unwrap();
-            let load: Vec<f64> = (0..n).map(|i| (i as f64 * 0.9).sin() - 0.3).collect();
-            let init = |p: f64| (0..n).map(|i| (i as f64 * p).sin()).collect::<Vec<f64>>();
-            let (mut u1, mut v1, mut a1) = (init(0.3), init(0.5), init(0.8));
-            let (mut u2, mut v2, mut a2) = (u1.clone(), v1.clone(), a1.clone());
-            let predictor = [1e-3, 2.5e-7, 5e-4];
-            let corrector = [1e-3, 2.5e-7, 2.5e-7, 5e-4, 5e-4];
-            let mut work = vec![0.0; n];
-            let (mut up, mut vp, mut rhs) = (
-                BandVector::zeros(n, 0),
-                BandVector::zeros(n, 0),
-                BandVector::zeros(n, 0),
-            );
-            for step in 0..5 {
-                let scale = 1.0 + step as f64;
-                fused_band_step(
-                    &cb,
-                    &kb,
-                    &ldl,
-                    &load,
-                    scale,
-                    (&mut u1, &mut v1, &mut a1),
-                    &mut work,
-                    predictor,
-                    corrector,
-                );
-                predict(&u2, &v2, &a2, up.band_mut(), vp.band_mut(), predictor);
-                BandedBordered::negated_pair_product(&cb, &vp, &kb, &up, &load, scale, &mut rhs);
-                ldl.solve_in_place(&mut rhs);
-                update(&mut u2, &mut v2, &mut a2, rhs.band(), corrector);
-                for (x, y) in [(&u1, &u2), (&v1, &v2), (&a1, &a2)] {
-                    let bits = |z: &Vec<f64>| z.iter().map(|w| w.to_bits()).collect::<Vec<_>>();
-                    assert_eq!(bits(x), bits(y), "n = {n}, step {step}");
+    fn the_band_step_is_the_unfused_sequence_bit_for_bit() {
+        type Build = fn(usize, f64) -> SymmetricProfile;
+        for level in SimdLevel::available() {
+            for (build, periodic) in [(band as Build, false), (periodic_band as Build, true)] {
+                for n in [12usize, 13, 14, 15, 16, 17, 40, 61, 200] {
+                    let (c, k, s) = (build(n, 0.7), build(n, 1.3), build(n, 2.1));
+                    let (cb, kb) = (
+                        BandedBordered::from_profile(&c).unwrap(),
+                        BandedBordered::from_profile(&k).unwrap(),
+                    );
+                    let twisted = TwistedLdl::new(&s, "S").unwrap().unwrap();
+                    let load: Vec<f64> = (0..n).map(|i| (i as f64 * 0.9).sin() - 0.3).collect();
+                    let mut five = BandStep::new(&cb, &kb, &load, twisted.clone())
+                        .unwrap()
+                        .with_level(level);
+                    // block 1 is the pattern; a periodic band repeats it in every block but
+                    // those holding the first rows and the last three
+                    let blocks = n.div_ceil(8);
+                    if periodic && n >= 40 {
+                        assert!(five.regular_blocks() + 3 >= blocks, "n = {n}");
+                    } else if !periodic {
+                        assert_eq!(five.regular_blocks(), usize::from(blocks > 2), "n = {n}");
+                    }
+                    let init = |p: f64| (0..n).map(|i| (i as f64 * p).sin()).collect::<Vec<f64>>();
+                    let (mut u1, mut v1, mut a1) = (init(0.3), init(0.5), init(0.8));
+                    let (mut u2, mut v2, mut a2) = (u1.clone(), v1.clone(), a1.clone());
+                    let predictor = [1e-3, 2.5e-7, 5e-4];
+                    let corrector = [1e-3, 2.5e-7, 2.5e-7, 5e-4, 5e-4];
+                    let (mut up, mut vp, mut rhs) = (
+                        BandVector::zeros(n, 0),
+                        BandVector::zeros(n, 0),
+                        BandVector::zeros(n, 0),
+                    );
+                    for step in 0..5 {
+                        let scale = 1.0 + step as f64;
+                        five.step(scale, (&mut u1, &mut v1, &mut a1), predictor, corrector);
+                        predict(&u2, &v2, &a2, up.band_mut(), vp.band_mut(), predictor);
+                        BandedBordered::negated_pair_product(
+                            &cb, &vp, &kb, &up, &load, scale, &mut rhs,
+                        );
+                        twisted.solve_in_place(rhs.band_mut());
+                        update(&mut u2, &mut v2, &mut a2, rhs.band(), corrector);
+                        for (x, y) in [(&u1, &u2), (&v1, &v2), (&a1, &a2)] {
+                            let bits =
+                                |z: &Vec<f64>| z.iter().map(|w| w.to_bits()).collect::<Vec<_>>();
+                            assert_eq!(bits(x), bits(y), "{level:?}, n = {n}, step {step}");
+                        }
+                    }
                 }
             }
         }

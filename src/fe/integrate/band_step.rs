@@ -1,0 +1,791 @@
+//! The Newmark/HHT step on a band of half-bandwidth 3 without border rows (the one-way boom
+//! under Rayleigh damping, the peer problem): the unfused sequence of [`super::newmark`]
+//! (predict, `r = c b - C v~ - K u~`, solve `S a+ = r`, correct) with `S` factorised in the
+//! twisted order ([`TwistedLdl`]), in five passes over the DOFs:
+//!
+//! 1. predict `u~ = u + c_u1 v + c_u2 a`, `v~ = v + c_v a` into padded vectors;
+//! 2. `r_i = c b_i - (C v~)_i - (K u~)_i` in blocks of [`BLOCK`] rows, each row's products
+//!    summed as [`band_row_product`] sums them; a block whose coefficients repeat the
+//!    matrix's periodic pattern bit for bit (every block of a uniform mesh but the first and
+//!    the last: the element matrices are the same) takes them from registers instead of
+//!    memory, which halves the step's memory traffic;
+//! 3. forward substitution over the twisted factor's two chains side by side (the top rows
+//!    downwards, the bottom rows upwards), then the three junction rows, scaled by `1/D`;
+//! 4. backward substitution: the junction rows, then the two chains side by side, giving
+//!    `a+` in row order;
+//! 5. the corrector `u += dt v + b1 a + b2 a+`, `v += g1 a + g a+`, `a = a+`.
+//!
+//! Passes 1, 2 and 5 have no dependence between rows: one code, compiled for AVX-512, AVX2
+//! and the portable lanes, chosen at run time ([`SimdLevel::detect`]); none uses a fused
+//! multiply-add, so every level gives the same bits (tested). Passes 3 and 4 are the solve's
+//! dependency chains, one multiply and one subtraction per row on each chain's critical path:
+//! the twisted order runs two of them at once, which halves the latency that bounds the
+//! step. The result is [`TwistedLdl::solve_in_place`]'s bit for bit (tested); against the
+//! row-by-row `L D L^T` of [`crate::fe::linalg::BandedLdl`] it differs by rounding only.
+//!
+//! [`band_row_product`]: crate::fe::linalg::banded::band_row_product
+
+use crate::fe::linalg::banded::HALF_BANDWIDTH;
+use crate::fe::linalg::{BandedBordered, TwistedLdl};
+
+const PAD: usize = HALF_BANDWIDTH;
+type Row = [f64; HALF_BANDWIDTH + 1];
+
+/// The instruction set the vectorisable passes are compiled for, detected once.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SimdLevel {
+    /// x86-64 with AVX-512F.
+    Avx512,
+    /// x86-64 with AVX2.
+    Avx2,
+    /// The portable lanes (what the target's baseline makes of them).
+    Portable,
+}
+
+impl SimdLevel {
+    /// The widest level this processor runs.
+    pub fn detect() -> Self {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                return Self::Avx512;
+            }
+            if std::arch::is_x86_feature_detected!("avx2") {
+                return Self::Avx2;
+            }
+        }
+        Self::Portable
+    }
+
+    /// Every level this processor runs, widest first (tests: they give the same bits).
+    #[cfg(test)]
+    pub fn available() -> Vec<Self> {
+        let widest = Self::detect();
+        [Self::Avx512, Self::Avx2, Self::Portable]
+            .into_iter()
+            .skip_while(|l| *l != widest)
+            .collect()
+    }
+}
+
+/// Rows per block: one AVX-512 register of doubles.
+const BLOCK: usize = 8;
+
+/// Terms of a row's product `(A x)_i` in [`band_row_product`]'s order, each with the offset
+/// `m` of its `x_(i-3+m)`: the upper entries `A(i, i..=i+3)` left to right, then the lower
+/// ones `A(i-1, i)`, `A(i-2, i)`, `A(i-3, i)`.
+///
+/// [`band_row_product`]: crate::fe::linalg::banded::band_row_product
+const TERM_OFFSETS: [usize; 2 * HALF_BANDWIDTH + 1] = [3, 4, 5, 6, 2, 1, 0];
+
+/// Terms per matrix.
+const TERMS: usize = TERM_OFFSETS.len();
+
+/// Coefficient planes of a block: `C`'s seven terms, then `K`'s.
+const PLANES: usize = 2 * TERMS;
+
+/// A block of rows' coefficients, plane-major (`block[p][lane]`).
+type CoefficientBlock = [[f64; BLOCK]; PLANES];
+
+/// The band step: the matrices by blocks of rows, the twisted factor of `S` and the work
+/// vectors (allocated once).
+#[derive(Debug, Clone)]
+pub struct BandStep {
+    n: usize,
+    factor: TwistedLdl,
+    /// `C` and `K` by blocks of rows; rows past `n` are zero.
+    coefficients: Vec<CoefficientBlock>,
+    /// The periodic pattern (block 1's coefficients) and which blocks repeat it bit for bit.
+    pattern: CoefficientBlock,
+    regular: Vec<bool>,
+    /// `b`, padded with zeros to whole blocks.
+    load: Vec<f64>,
+    /// Predicted displacement and velocity: three zeros, the rows, zeros to three past the
+    /// last block.
+    u_predicted: Vec<f64>,
+    v_predicted: Vec<f64>,
+    /// The right-hand side in rows (whole blocks).
+    rhs: Vec<f64>,
+    /// The twisted factor by pairs of positions.
+    paired: PairedFactor,
+    /// The forward result by pairs of positions.
+    work: Vec<[f64; 2]>,
+    /// `a+` in rows.
+    accel: Vec<f64>,
+    level: SimdLevel,
+}
+
+/// Row `i`'s terms of `A` in [`TERM_OFFSETS`]' order (zero outside the matrix).
+fn row_terms(a: &BandedBordered, i: usize) -> [f64; TERMS] {
+    // padded_rows()[PAD + j][k] = A(j, j + k), three leading zero rows, zero past the band
+    let rows = a.padded_rows();
+    if i >= a.band_rows() {
+        return [0.0; TERMS];
+    }
+    let upper = |k: usize| rows[PAD + i][k];
+    let lower = |k: usize| rows[PAD + i - k][k];
+    [
+        upper(0),
+        upper(1),
+        upper(2),
+        upper(3),
+        lower(1),
+        lower(2),
+        lower(3),
+    ]
+}
+
+fn same_bits(a: &CoefficientBlock, b: &CoefficientBlock) -> bool {
+    a.iter()
+        .flatten()
+        .zip(b.iter().flatten())
+        .all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+impl BandStep {
+    /// For `C`, `K` on a band of `n` rows without border rows, the load `b` and the twisted
+    /// factor of `S`; `None` if the shapes disagree.
+    pub fn new(
+        damping: &BandedBordered,
+        stiffness: &BandedBordered,
+        load: &[f64],
+        factor: TwistedLdl,
+    ) -> Option<Self> {
+        let n = damping.band_rows();
+        if damping.border_rows() != 0
+            || stiffness.border_rows() != 0
+            || stiffness.band_rows() != n
+            || load.len() != n
+            || factor.order() != n
+        {
+            return None;
+        }
+        let blocks = n.div_ceil(BLOCK);
+        let coefficients: Vec<CoefficientBlock> = (0..blocks)
+            .map(|b| {
+                let rows: [_; BLOCK] = std::array::from_fn(|lane| {
+                    let i = b * BLOCK + lane;
+                    (row_terms(damping, i), row_terms(stiffness, i))
+                });
+                std::array::from_fn(|p| {
+                    std::array::from_fn(|lane| {
+                        let (c, k) = &rows[lane];
+                        if p < TERMS {
+                            c[p]
+                        } else {
+                            k[p - TERMS]
+                        }
+                    })
+                })
+            })
+            .collect();
+        let pattern = coefficients
+            .get(1)
+            .copied()
+            .unwrap_or([[0.0; BLOCK]; PLANES]);
+        let regular = coefficients
+            .iter()
+            .enumerate()
+            .map(|(b, c)| blocks > 2 && b > 0 && same_bits(c, &pattern))
+            .collect();
+        let mut padded_load = vec![0.0; blocks * BLOCK];
+        padded_load[..n].copy_from_slice(load);
+        Some(Self {
+            n,
+            paired: PairedFactor::new(&factor),
+            work: vec![[0.0; 2]; factor.top_rows()],
+            factor,
+            coefficients,
+            pattern,
+            regular,
+            load: padded_load,
+            u_predicted: vec![0.0; blocks * BLOCK + 2 * PAD],
+            v_predicted: vec![0.0; blocks * BLOCK + 2 * PAD],
+            rhs: vec![0.0; blocks * BLOCK],
+            accel: vec![0.0; n],
+            level: SimdLevel::detect(),
+        })
+    }
+
+    /// The same kernels compiled for `level` (which the processor must run: tests).
+    #[cfg(test)]
+    pub fn with_level(mut self, level: SimdLevel) -> Self {
+        assert!(
+            SimdLevel::available().contains(&level),
+            "{level:?} is not available"
+        );
+        self.level = level;
+        self
+    }
+
+    /// Blocks whose coefficients come from registers (tests).
+    #[cfg(test)]
+    pub fn regular_blocks(&self) -> usize {
+        self.regular.iter().filter(|r| **r).count()
+    }
+
+    /// One step with `load_scale` `c` on the load given to [`BandStep::new`];
+    /// `predictor = [c_u1, c_u2, c_v]`, `corrector = [dt, b1, b2, g1, g]`.
+    pub fn step(
+        &mut self,
+        load_scale: f64,
+        state: (&mut [f64], &mut [f64], &mut [f64]),
+        predictor: [f64; 3],
+        corrector: [f64; 5],
+    ) {
+        let n = self.n;
+        let (u, v, a) = state;
+        assert!(u.len() == n && v.len() == n && a.len() == n);
+        match self.level {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: the level was detected on this processor (`detect`, `with_level`).
+            SimdLevel::Avx512 => unsafe {
+                independent_avx512(self, load_scale, (&*u, &*v, &*a), predictor)
+            },
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: as above.
+            SimdLevel::Avx2 => unsafe {
+                independent_avx2(self, load_scale, (&*u, &*v, &*a), predictor)
+            },
+            // SAFETY: the portable lanes run everywhere.
+            _ => unsafe {
+                independent::<[f64; BLOCK]>(self, load_scale, (&*u, &*v, &*a), predictor)
+            },
+        }
+        solve::<ChainPair>(
+            &self.factor,
+            &self.paired,
+            &self.rhs[..n],
+            &mut self.work,
+            &mut self.accel,
+        );
+        match self.level {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: as above.
+            SimdLevel::Avx512 => unsafe { correct_avx512(&self.accel, (u, v, a), corrector) },
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: as above.
+            SimdLevel::Avx2 => unsafe { correct_avx2(&self.accel, (u, v, a), corrector) },
+            // SAFETY: as above.
+            _ => unsafe { correct::<[f64; BLOCK]>(&self.accel, (u, v, a), corrector) },
+        }
+    }
+}
+
+/// Eight doubles, added and multiplied lane by lane with the IEEE operations of `f64` (no
+/// fused multiply-add: the lanes round exactly as the scalar code).
+trait Lanes: Copy {
+    /// Loads `p[0..8]` (unaligned).
+    ///
+    /// # Safety
+    /// `p` must be valid for reading 8 doubles, and the processor must run the type's
+    /// instructions.
+    unsafe fn load(p: *const f64) -> Self;
+    /// Stores into `p[0..8]` (unaligned).
+    ///
+    /// # Safety
+    /// `p` must be valid for writing 8 doubles, as for [`Lanes::load`].
+    unsafe fn store(self, p: *mut f64);
+    fn splat(x: f64) -> Self;
+    fn add(self, other: Self) -> Self;
+    fn sub(self, other: Self) -> Self;
+    fn mul(self, other: Self) -> Self;
+}
+
+/// The portable lanes.
+impl Lanes for [f64; BLOCK] {
+    #[inline(always)]
+    unsafe fn load(p: *const f64) -> Self {
+        // SAFETY: the caller's contract.
+        unsafe { std::ptr::read_unaligned(p as *const [f64; BLOCK]) }
+    }
+    #[inline(always)]
+    unsafe fn store(self, p: *mut f64) {
+        // SAFETY: the caller's contract.
+        unsafe { std::ptr::write_unaligned(p as *mut [f64; BLOCK], self) }
+    }
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        [x; BLOCK]
+    }
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        std::array::from_fn(|l| self[l] + o[l])
+    }
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        std::array::from_fn(|l| self[l] - o[l])
+    }
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        std::array::from_fn(|l| self[l] * o[l])
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod x86 {
+    use super::Lanes;
+    use std::arch::x86_64::*;
+
+    /// One AVX-512 register.
+    #[derive(Clone, Copy)]
+    pub(super) struct Avx512(__m512d);
+
+    /// Two AVX registers.
+    #[derive(Clone, Copy)]
+    pub(super) struct Avx2([__m256d; 2]);
+
+    // SAFETY (every block below): the types are only used inside functions compiled with
+    // their target feature, reached only after `SimdLevel::detect` found it.
+    impl Lanes for Avx512 {
+        #[inline(always)]
+        unsafe fn load(p: *const f64) -> Self {
+            unsafe { Self(_mm512_loadu_pd(p)) }
+        }
+        #[inline(always)]
+        unsafe fn store(self, p: *mut f64) {
+            unsafe { _mm512_storeu_pd(p, self.0) }
+        }
+        #[inline(always)]
+        fn splat(x: f64) -> Self {
+            unsafe { Self(_mm512_set1_pd(x)) }
+        }
+        #[inline(always)]
+        fn add(self, o: Self) -> Self {
+            unsafe { Self(_mm512_add_pd(self.0, o.0)) }
+        }
+        #[inline(always)]
+        fn sub(self, o: Self) -> Self {
+            unsafe { Self(_mm512_sub_pd(self.0, o.0)) }
+        }
+        #[inline(always)]
+        fn mul(self, o: Self) -> Self {
+            unsafe { Self(_mm512_mul_pd(self.0, o.0)) }
+        }
+    }
+
+    impl Lanes for Avx2 {
+        #[inline(always)]
+        unsafe fn load(p: *const f64) -> Self {
+            unsafe { Self([_mm256_loadu_pd(p), _mm256_loadu_pd(p.add(4))]) }
+        }
+        #[inline(always)]
+        unsafe fn store(self, p: *mut f64) {
+            unsafe {
+                _mm256_storeu_pd(p, self.0[0]);
+                _mm256_storeu_pd(p.add(4), self.0[1]);
+            }
+        }
+        #[inline(always)]
+        fn splat(x: f64) -> Self {
+            unsafe { Self([_mm256_set1_pd(x); 2]) }
+        }
+        #[inline(always)]
+        fn add(self, o: Self) -> Self {
+            unsafe {
+                Self([
+                    _mm256_add_pd(self.0[0], o.0[0]),
+                    _mm256_add_pd(self.0[1], o.0[1]),
+                ])
+            }
+        }
+        #[inline(always)]
+        fn sub(self, o: Self) -> Self {
+            unsafe {
+                Self([
+                    _mm256_sub_pd(self.0[0], o.0[0]),
+                    _mm256_sub_pd(self.0[1], o.0[1]),
+                ])
+            }
+        }
+        #[inline(always)]
+        fn mul(self, o: Self) -> Self {
+            unsafe {
+                Self([
+                    _mm256_mul_pd(self.0[0], o.0[0]),
+                    _mm256_mul_pd(self.0[1], o.0[1]),
+                ])
+            }
+        }
+    }
+}
+
+/// Pass 1: `u~ = u + c_u1 v + c_u2 a`, `v~ = v + c_v a` (whole blocks in lanes, the last
+/// rows one by one).
+///
+/// # Safety
+/// The processor must run `V`'s instructions.
+#[inline(always)]
+unsafe fn predict<V: Lanes>(
+    s: &mut BandStep,
+    state: (&[f64], &[f64], &[f64]),
+    predictor: [f64; 3],
+) {
+    let n = s.n;
+    let [cu1, cu2, cv] = predictor;
+    let (u, v, a) = state;
+    let (u, v, a) = (&u[..n], &v[..n], &a[..n]);
+    let up = &mut s.u_predicted[PAD..PAD + n];
+    let vp = &mut s.v_predicted[PAD..PAD + n];
+    let whole = n / BLOCK * BLOCK;
+    let (c1, c2, c3) = (V::splat(cu1), V::splat(cu2), V::splat(cv));
+    for lo in (0..whole).step_by(BLOCK) {
+        // SAFETY: rows lo..lo + 8 lie below n in every slice; the caller's contract.
+        unsafe {
+            let (ui, vi, ai) = (
+                V::load(u.as_ptr().add(lo)),
+                V::load(v.as_ptr().add(lo)),
+                V::load(a.as_ptr().add(lo)),
+            );
+            ui.add(c1.mul(vi))
+                .add(c2.mul(ai))
+                .store(up.as_mut_ptr().add(lo));
+            vi.add(c3.mul(ai)).store(vp.as_mut_ptr().add(lo));
+        }
+    }
+    for i in whole..n {
+        up[i] = u[i] + cu1 * v[i] + cu2 * a[i];
+        vp[i] = v[i] + cv * a[i];
+    }
+}
+
+/// Passes 1 and 2: predict, then `r_i = c b_i - (C v~)_i - (K u~)_i` block by block, each
+/// product summed term by term in [`TERM_OFFSETS`]' order (lane by lane the order of
+/// `band_row_product`), the coefficients of a regular block from registers.
+///
+/// # Safety
+/// The processor must run `V`'s instructions.
+#[inline(always)]
+unsafe fn independent<V: Lanes>(
+    s: &mut BandStep,
+    load_scale: f64,
+    state: (&[f64], &[f64], &[f64]),
+    predictor: [f64; 3],
+) {
+    let blocks = s.coefficients.len();
+    assert!(
+        s.load.len() == blocks * BLOCK
+            && s.rhs.len() == blocks * BLOCK
+            && s.u_predicted.len() == blocks * BLOCK + 2 * PAD
+            && s.v_predicted.len() == blocks * BLOCK + 2 * PAD
+            && s.regular.len() == blocks
+    );
+    // SAFETY: the caller's contract.
+    unsafe { predict::<V>(s, state, predictor) };
+    let scale = V::splat(load_scale);
+    // SAFETY: each plane holds 8 doubles; the caller's contract.
+    let pattern: [V; PLANES] = std::array::from_fn(|t| unsafe { V::load(s.pattern[t].as_ptr()) });
+    let (vp, up) = (s.v_predicted.as_ptr(), s.u_predicted.as_ptr());
+    for b in 0..blocks {
+        let lo = b * BLOCK;
+        let planes: [V; PLANES] = if s.regular[b] {
+            pattern
+        } else {
+            // SAFETY: as above.
+            std::array::from_fn(|t| unsafe { V::load(s.coefficients[b][t].as_ptr()) })
+        };
+        // SAFETY: `lo + m + 8 <= blocks * 8 + 6` for the term offsets m <= 6, within the
+        // padded vectors (asserted above); `load` and `rhs` hold whole blocks.
+        unsafe {
+            let term = |t: usize, x: *const f64| {
+                planes[t].mul(V::load(x.add(lo + TERM_OFFSETS[t % TERMS])))
+            };
+            let (mut pc, mut pk) = (term(0, vp), term(TERMS, up));
+            for t in 1..TERMS {
+                pc = pc.add(term(t, vp));
+                pk = pk.add(term(TERMS + t, up));
+            }
+            let r = scale.mul(V::load(s.load.as_ptr().add(lo))).sub(pc).sub(pk);
+            r.store(s.rhs.as_mut_ptr().add(lo));
+        }
+    }
+}
+
+/// Two doubles, the top and the bottom chain's, with `f64`'s IEEE operations lane by lane.
+trait Pair: Copy {
+    fn new(top: f64, bottom: f64) -> Self;
+    fn top(self) -> f64;
+    fn bottom(self) -> f64;
+    fn sub(self, other: Self) -> Self;
+    fn mul(self, other: Self) -> Self;
+}
+
+/// The portable pair.
+impl Pair for [f64; 2] {
+    #[inline(always)]
+    fn new(top: f64, bottom: f64) -> Self {
+        [top, bottom]
+    }
+    #[inline(always)]
+    fn top(self) -> f64 {
+        self[0]
+    }
+    #[inline(always)]
+    fn bottom(self) -> f64 {
+        self[1]
+    }
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        [self[0] - o[0], self[1] - o[1]]
+    }
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        [self[0] * o[0], self[1] * o[1]]
+    }
+}
+
+/// One SSE2 register (every x86-64 processor has SSE2).
+#[cfg(target_arch = "x86_64")]
+impl Pair for std::arch::x86_64::__m128d {
+    #[inline(always)]
+    fn new(top: f64, bottom: f64) -> Self {
+        // SAFETY: SSE2 is part of x86-64.
+        unsafe { std::arch::x86_64::_mm_set_pd(bottom, top) }
+    }
+    #[inline(always)]
+    fn top(self) -> f64 {
+        // SAFETY: as above.
+        unsafe { std::arch::x86_64::_mm_cvtsd_f64(self) }
+    }
+    #[inline(always)]
+    fn bottom(self) -> f64 {
+        // SAFETY: as above.
+        unsafe { std::arch::x86_64::_mm_cvtsd_f64(std::arch::x86_64::_mm_unpackhi_pd(self, self)) }
+    }
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        // SAFETY: as above.
+        unsafe { std::arch::x86_64::_mm_sub_pd(self, o) }
+    }
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        // SAFETY: as above.
+        unsafe { std::arch::x86_64::_mm_mul_pd(self, o) }
+    }
+}
+
+/// The pair type of this target.
+#[cfg(target_arch = "x86_64")]
+type ChainPair = std::arch::x86_64::__m128d;
+/// The pair type of this target.
+#[cfg(not(target_arch = "x86_64"))]
+type ChainPair = [f64; 2];
+
+/// The twisted factor by pairs of positions `(s, m + s)`, the top chain's row beside the
+/// bottom chain's, for the substitutions' paired loops.
+#[derive(Debug, Clone)]
+struct PairedFactor {
+    /// `rows[s][k] = [L_top, L_bottom]` of `TwistedLdl::padded_rows()[s][k]` and `[m + s][k]`,
+    /// `s = 0..m + 3` (the bottom lane reads three pairs past the top chain's end; the top
+    /// lane's entries there are zero where the top chain reads them).
+    rows: Vec<[[f64; 2]; HALF_BANDWIDTH + 1]>,
+}
+
+impl PairedFactor {
+    fn new(t: &TwistedLdl) -> Self {
+        let f = t.padded_rows();
+        let m = t.top_rows();
+        let rows = (0..m + HALF_BANDWIDTH)
+            .map(|s| std::array::from_fn(|k| [f[s][k], f[m + s][k]]))
+            .collect();
+        Self { rows }
+    }
+}
+
+/// `r - f0 y3 - f1 y2 - f2 y1`: a forward row (the last term on the chain's critical path).
+#[inline(always)]
+fn forward_row(f: &Row, y: [f64; 3], r: f64) -> f64 {
+    r - f[0] * y[0] - f[1] * y[1] - f[2] * y[2]
+}
+
+/// `w - L(p+3,p) x3 - L(p+2,p) x2 - L(p+1,p) x1` from the factor rows `p..p+4`.
+#[inline(always)]
+fn backward_row(fw: &[Row], x: [f64; 3], w: f64) -> f64 {
+    w - fw[3][0] * x[0] - fw[2][1] * x[1] - fw[1][2] * x[2]
+}
+
+/// A pair's lanes as a [`Pair`].
+#[inline(always)]
+fn pair<P: Pair>(x: [f64; 2]) -> P {
+    P::new(x[0], x[1])
+}
+
+/// Passes 3 and 4: `S a+ = r` by the twisted factor, its two chains side by side in one
+/// [`Pair`], with the operations of [`TwistedLdl::solve_in_place`] in its order. `rhs` and
+/// `accel` are in rows; `work` holds the forward result by pairs.
+#[inline(always)]
+fn solve<P: Pair>(
+    t: &TwistedLdl,
+    paired: &PairedFactor,
+    rhs: &[f64],
+    work: &mut [[f64; 2]],
+    accel: &mut [f64],
+) {
+    let n = t.order();
+    let h = HALF_BANDWIDTH;
+    let f = &t.padded_rows()[..n + h];
+    let m = t.top_rows();
+    let body = n - h - m;
+    let pr = &paired.rows[..m + h];
+    let (rhs, an) = (&rhs[..n], &mut accel[..n]);
+    let wp = &mut work[..m];
+    // forward: the pairs (top position s = row s, bottom position m + s = row n-1-s)...
+    let zero = P::new(0.0, 0.0);
+    let (mut y3, mut y2, mut y1) = (zero, zero, zero);
+    for s in 0..m {
+        let fs = &pr[s];
+        let r = P::new(rhs[s], rhs[n - 1 - s]);
+        let y = r
+            .sub(pair::<P>(fs[0]).mul(y3))
+            .sub(pair::<P>(fs[1]).mul(y2))
+            .sub(pair::<P>(fs[2]).mul(y1));
+        (y3, y2, y1) = (y2, y1, y);
+        let w = y.mul(pair::<P>(fs[h]));
+        wp[s] = [w.top(), w.bottom()];
+    }
+    let ty = [y3.top(), y2.top(), y1.top()];
+    let mut by = [y3.bottom(), y2.bottom(), y1.bottom()];
+    // ... the bottom body's last row when it is one longer, then the junction (positions
+    // n-3.., rows m+2, m+1, m)
+    let mut tail_w = [0.0; HALF_BANDWIDTH + 1];
+    for s in m..body {
+        let p = m + s;
+        let y = forward_row(&f[p], by, rhs[n - 1 - s]);
+        by = [by[1], by[2], y];
+        tail_w[s - m] = y * f[p][h];
+    }
+    let spike = t.spike();
+    for (q, sp) in spike.iter().enumerate() {
+        let p = n - h + q;
+        let mut y = forward_row(&f[p], by, rhs[m + h - 1 - q]);
+        for (st, yt) in sp.iter().zip(ty) {
+            y -= st * yt;
+        }
+        by = [by[1], by[2], y];
+        tail_w[body - m + q] = y * f[p][h];
+    }
+    // backward: the junction, the bottom body's extra row, ...
+    let mut bx = [0.0; 3];
+    let mut junction = [0.0; 3];
+    for q in (0..h).rev() {
+        let p = n - h + q;
+        let x = backward_row(&f[p..p + 4], bx, tail_w[body - m + q]);
+        bx = [bx[1], bx[2], x];
+        junction[q] = x;
+        an[m + h - 1 - q] = x;
+    }
+    for s in (m..body).rev() {
+        let p = m + s;
+        let x = backward_row(&f[p..p + 4], bx, tail_w[s - m]);
+        bx = [bx[1], bx[2], x];
+        an[n - 1 - s] = x;
+    }
+    // ... the last three pairs one by one (the top rows meet the junction through the
+    // spike), then the pairs
+    let mut tx = [0.0; 3];
+    let peeled = h.min(m);
+    for s in (m - peeled..m).rev() {
+        let mut x = backward_row(&f[s..s + 4], tx, wp[s][0]);
+        for (sp, xf) in spike.iter().zip(junction) {
+            x -= sp[s + h - m] * xf;
+        }
+        tx = [tx[1], tx[2], x];
+        an[s] = x;
+        let p = m + s;
+        let x = backward_row(&f[p..p + 4], bx, wp[s][1]);
+        bx = [bx[1], bx[2], x];
+        an[n - 1 - s] = x;
+    }
+    let (mut x3, mut x2, mut x1) = (
+        P::new(tx[0], bx[0]),
+        P::new(tx[1], bx[1]),
+        P::new(tx[2], bx[2]),
+    );
+    for s in (0..m - peeled).rev() {
+        let x = pair::<P>(wp[s])
+            .sub(pair::<P>(pr[s + 3][0]).mul(x3))
+            .sub(pair::<P>(pr[s + 2][1]).mul(x2))
+            .sub(pair::<P>(pr[s + 1][2]).mul(x1));
+        (x3, x2, x1) = (x2, x1, x);
+        an[s] = x.top();
+        an[n - 1 - s] = x.bottom();
+    }
+}
+
+/// Pass 5: `u += dt v + b1 a + b2 a+`, `v += g1 a + g a+`, `a = a+`.
+///
+/// # Safety
+/// The processor must run `V`'s instructions.
+#[inline(always)]
+unsafe fn correct<V: Lanes>(
+    a_new: &[f64],
+    state: (&mut [f64], &mut [f64], &mut [f64]),
+    corrector: [f64; 5],
+) {
+    let (u, v, a) = state;
+    let n = a_new.len();
+    let (u, v, a) = (&mut u[..n], &mut v[..n], &mut a[..n]);
+    let [dt, b1, b2, g1, g] = corrector;
+    let c: [V; 5] = std::array::from_fn(|k| V::splat(corrector[k]));
+    let whole = n / BLOCK * BLOCK;
+    for lo in (0..whole).step_by(BLOCK) {
+        // SAFETY: rows lo..lo + 8 lie below n in every slice; the caller's contract.
+        unsafe {
+            let an = V::load(a_new.as_ptr().add(lo));
+            let (ui, vi, ai) = (
+                V::load(u.as_ptr().add(lo)),
+                V::load(v.as_ptr().add(lo)),
+                V::load(a.as_ptr().add(lo)),
+            );
+            ui.add(c[0].mul(vi).add(c[1].mul(ai)).add(c[2].mul(an)))
+                .store(u.as_mut_ptr().add(lo));
+            vi.add(c[3].mul(ai).add(c[4].mul(an)))
+                .store(v.as_mut_ptr().add(lo));
+            an.store(a.as_mut_ptr().add(lo));
+        }
+    }
+    for i in whole..n {
+        let an = a_new[i];
+        u[i] += dt * v[i] + b1 * a[i] + b2 * an;
+        v[i] += g1 * a[i] + g * an;
+        a[i] = an;
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn independent_avx512(
+    s: &mut BandStep,
+    load_scale: f64,
+    state: (&[f64], &[f64], &[f64]),
+    predictor: [f64; 3],
+) {
+    // SAFETY: compiled for, and called only on, AVX-512F.
+    unsafe { independent::<x86::Avx512>(s, load_scale, state, predictor) }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn independent_avx2(
+    s: &mut BandStep,
+    load_scale: f64,
+    state: (&[f64], &[f64], &[f64]),
+    predictor: [f64; 3],
+) {
+    // SAFETY: compiled for, and called only on, AVX2.
+    unsafe { independent::<x86::Avx2>(s, load_scale, state, predictor) }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn correct_avx512(a_new: &[f64], state: (&mut [f64], &mut [f64], &mut [f64]), c: [f64; 5]) {
+    // SAFETY: compiled for, and called only on, AVX-512F.
+    unsafe { correct::<x86::Avx512>(a_new, state, c) }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn correct_avx2(a_new: &[f64], state: (&mut [f64], &mut [f64], &mut [f64]), c: [f64; 5]) {
+    // SAFETY: compiled for, and called only on, AVX2.
+    unsafe { correct::<x86::Avx2>(a_new, state, c) }
+}

@@ -15,7 +15,7 @@ use std::collections::HashMap;
 use nalgebra::{DMatrix, DVector};
 
 use crate::error::NumericalError;
-use crate::excitation::PiecewiseLinear;
+use crate::excitation::{PiecewiseLinear, RecordCursor};
 
 /// Relative distance (in units of the output step) under which a record's sample time is
 /// taken to be on the output grid: far below any physical time scale, far above rounding.
@@ -132,8 +132,15 @@ impl LinearSystem {
                 breaks.push(snapped);
             }
         }
-        let value_right = |t: f64| input.value_right(snap_to_record(input, t, tol));
-        let value_left = |t: f64| input.value_left(snap_to_record(input, t, tol));
+        let mut cursor = input.cursor();
+        let value_right = |c: &mut RecordCursor, t: f64| {
+            let t = snap_to_record(c, t, tol);
+            c.value_right(t)
+        };
+        let value_left = |c: &mut RecordCursor, t: f64| {
+            let t = snap_to_record(c, t, tol);
+            c.value_left(t)
+        };
 
         let full = self.propagator(dt);
         let mut cache: HashMap<u64, Propagator> = HashMap::new();
@@ -141,7 +148,7 @@ impl LinearSystem {
         let mut x = DVector::zeros(n);
         let mut next = DVector::zeros(n);
         let mut out = Vec::with_capacity(steps + 1);
-        out.push(self.output(&x, value_right(0.0)));
+        out.push(self.output(&x, value_right(&mut cursor, 0.0)));
         let mut b = 0usize;
         for k in 0..steps {
             let (t_start, t_end) = (k as f64 * dt, (k + 1) as f64 * dt);
@@ -160,7 +167,7 @@ impl LinearSystem {
                         .entry(h.to_bits())
                         .or_insert_with(|| self.propagator(h))
                 };
-                let (u0, u1) = (value_right(ta), value_left(tb));
+                let (u0, u1) = (value_right(&mut cursor, ta), value_left(&mut cursor, tb));
                 next.gemv(1.0, &p.phi, &x, 0.0);
                 next.axpy(u0, &p.g0, 1.0);
                 next.axpy((u1 - u0) / h, &p.g1, 1.0);
@@ -171,7 +178,7 @@ impl LinearSystem {
                 }
                 b += 1;
             }
-            let y = self.output(&x, value_right(t_end));
+            let y = self.output(&x, value_right(&mut cursor, t_end));
             check_finite(&y, t_end, k + 1)?;
             out.push(y);
         }
@@ -181,10 +188,9 @@ impl LinearSystem {
 
 /// Maps a grid time onto the record's own sample time when they agree within `tol`, so that
 /// left and right limits at a jump are taken at the sample itself.
-fn snap_to_record(input: &PiecewiseLinear, t: f64, tol: f64) -> f64 {
-    let times = input.times();
-    let k = times.partition_point(|&s| s < t - tol);
-    match times.get(k) {
+fn snap_to_record(cursor: &mut RecordCursor, t: f64, tol: f64) -> f64 {
+    let k = cursor.partition_point(|s| s < t - tol);
+    match cursor.times().get(k) {
         Some(&s) if (s - t).abs() <= tol => s,
         _ => t,
     }

@@ -8,7 +8,9 @@ mod pulse;
 mod record;
 
 pub use pulse::RectangularPulse;
-pub use record::{PiecewiseLinear, RecordError, RecordStart, RECORD_FILE_LIMIT_BYTES};
+pub use record::{
+    PiecewiseLinear, RecordCursor, RecordError, RecordStart, RECORD_FILE_LIMIT_BYTES,
+};
 
 use serde::Serialize;
 

@@ -203,6 +203,14 @@ impl PiecewiseLinear {
         self.interpolate(k, t, false)
     }
 
+    /// A cursor for samples at non-decreasing times ([`RecordCursor`]).
+    pub fn cursor(&self) -> RecordCursor<'_> {
+        RecordCursor {
+            record: self,
+            hints: [0; 3],
+        }
+    }
+
     /// Value at `t`; at a jump, the value after it.
     pub fn value(&self, t: f64) -> f64 {
         self.value_right(t)
@@ -340,6 +348,57 @@ impl<'a> LineCounter<'a> {
             self.offset = end;
         }
         self.line
+    }
+}
+
+/// Samples of a [`PiecewiseLinear`] at non-decreasing times: the values of
+/// [`PiecewiseLinear::value_right`] and [`PiecewiseLinear::value_left`], bit for bit, from
+/// indices that only move forward, so that sampling a record of `S` samples at `N` times
+/// costs `O(N + S)` instead of `O(N log S)` bisections (whose branches a processor cannot
+/// predict). A query before the previous one falls back to the bisection.
+#[derive(Debug, Clone)]
+pub struct RecordCursor<'a> {
+    record: &'a PiecewiseLinear,
+    /// The last answers: right limit, left limit, [`RecordCursor::partition_point`].
+    hints: [usize; 3],
+}
+
+/// `times.partition_point(before)` searched forward from `*hint` (moved to the answer).
+fn partition_from(times: &[f64], hint: &mut usize, before: impl Fn(f64) -> bool) -> usize {
+    let mut k = (*hint).min(times.len());
+    if k > 0 && !before(times[k - 1]) {
+        k = times.partition_point(|&x| before(x));
+    } else {
+        while k < times.len() && before(times[k]) {
+            k += 1;
+        }
+    }
+    *hint = k;
+    k
+}
+
+impl RecordCursor<'_> {
+    /// [`PiecewiseLinear::value_right`].
+    pub fn value_right(&mut self, t: f64) -> f64 {
+        let k = partition_from(&self.record.times, &mut self.hints[0], |x| x <= t);
+        self.record.interpolate(k, t, true)
+    }
+
+    /// [`PiecewiseLinear::value_left`].
+    pub fn value_left(&mut self, t: f64) -> f64 {
+        let k = partition_from(&self.record.times, &mut self.hints[1], |x| x < t);
+        self.record.interpolate(k, t, false)
+    }
+
+    /// The record's times.
+    pub fn times(&self) -> &[f64] {
+        &self.record.times
+    }
+
+    /// `times().partition_point(before)` for a predicate true on a prefix of the times that
+    /// does not shrink from one call to the next.
+    pub fn partition_point(&mut self, before: impl Fn(f64) -> bool) -> usize {
+        partition_from(&self.record.times, &mut self.hints[2], before)
     }
 }
 

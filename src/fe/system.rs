@@ -6,7 +6,7 @@
 //! acceleration, m/s^2); coupled, `b` the unit load on the axle DOF and `s = F(t)` (N).
 //! The input is given on the time grid as left and right limits (equal except at a jump).
 
-use crate::excitation::PiecewiseLinear;
+use crate::excitation::{PiecewiseLinear, RecordCursor};
 
 /// `M u'' + C u' + K u = b s(t)`.
 #[derive(Debug, Clone)]
@@ -58,31 +58,26 @@ impl SampledInput {
     pub fn from_record(record: &PiecewiseLinear, dt: f64, steps: usize) -> Self {
         let t = |k: usize| k as f64 * dt;
         // snap record jumps that sit on the grid up to rounding (pulse edges at t0 = k dt): the
-        // first record time within the tolerance of `k dt`, found by bisection (the times do
-        // not decrease), so sampling is O(steps log samples), not O(steps x samples)
-        let times = record.times();
+        // first record time within the tolerance of `k dt`, found by a forward cursor (the
+        // grid times increase), so sampling is O(steps + samples)
         let tol = 1e-9 * dt;
-        let snap = |k: usize| {
+        let mut cursor = record.cursor();
+        let snap = |c: &mut RecordCursor, k: usize| {
             let tk = t(k);
-            let i = times.partition_point(|&r| r - tk < -tol);
-            match times.get(i) {
+            let i = c.partition_point(|r| r - tk < -tol);
+            match c.times().get(i) {
                 Some(&r) if (r - tk).abs() <= tol => r,
                 _ => tk,
             }
         };
-        Self {
-            dt,
-            left: (0..=steps)
-                .map(|k| {
-                    if k == 0 {
-                        0.0
-                    } else {
-                        record.value_left(snap(k))
-                    }
-                })
-                .collect(),
-            right: (0..=steps).map(|k| record.value_right(snap(k))).collect(),
+        let mut left = Vec::with_capacity(steps + 1);
+        let mut right = Vec::with_capacity(steps + 1);
+        for k in 0..=steps {
+            let tk = snap(&mut cursor, k);
+            left.push(if k == 0 { 0.0 } else { cursor.value_left(tk) });
+            right.push(cursor.value_right(tk));
         }
+        Self { dt, left, right }
     }
 
     /// Number of steps (samples - 1).

@@ -22,9 +22,8 @@
 //! `O(m^3)` for the small eigenproblems; memory `2 m n` (the vectors `q_i` and `M q_i`),
 //! with `m` about `count + 20` for the cantilever, whose `mu_i` fall like `(2 i - 1)^-4`.
 
-use faer::{Mat, Side};
-
 use super::dense::ModalBasis;
+use super::tridiagonal::tridiagonal_eigen;
 use crate::error::NumericalError;
 use crate::fe::linalg::SymmetricProfile;
 
@@ -41,43 +40,29 @@ pub const LANCZOS_EXTRA_STEPS: usize = 100;
 /// below the reorthogonalisation's `O(m^2 n)`.
 const CONVERGENCE_CHECK_INTERVAL: usize = 4;
 
+/// `a . b` in eight interleaved partial sums (then summed pairwise): the dot products of
+/// the reorthogonalisation are most of a run's `O(m^2 n)` work, and one running sum would
+/// wait on its own additions (four cycles each) instead of the memory.
 fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+    assert_eq!(a.len(), b.len());
+    let (ca, cb) = (a.chunks_exact(8), b.chunks_exact(8));
+    let tail: f64 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    let mut s = [0.0f64; 8];
+    for (x, y) in ca.zip(cb) {
+        for l in 0..8 {
+            s[l] += x[l] * y[l];
+        }
+    }
+    ((s[0] + s[4]) + (s[2] + s[6])) + ((s[1] + s[5]) + (s[3] + s[7])) + tail
 }
 
 fn axpy(c: f64, x: &[f64], y: &mut [f64]) {
     y.iter_mut().zip(x).for_each(|(a, b)| *a += c * b);
-}
-
-/// The eigenpairs of the symmetric tridiagonal `T` (`alpha` diagonal, `beta` off-diagonal),
-/// `theta` descending, with the vectors' last components and the vectors themselves.
-fn tridiagonal_eigen(alpha: &[f64], beta: &[f64]) -> Result<(Vec<f64>, Mat<f64>), NumericalError> {
-    let m = alpha.len();
-    let mut t = Mat::<f64>::zeros(m, m);
-    for i in 0..m {
-        t[(i, i)] = alpha[i];
-        if i + 1 < m {
-            t[(i + 1, i)] = beta[i];
-            t[(i, i + 1)] = beta[i];
-        }
-    }
-    let evd = t
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| NumericalError::NoConvergence {
-            what: "Lanczos tridiagonal eigensolver".into(),
-            detail: format!("{e:?}"),
-        })?;
-    let s = evd.S().column_vector();
-    let u = evd.U();
-    // ascending -> descending
-    let theta = (0..m).rev().map(|k| s[k]).collect();
-    let mut vectors = Mat::<f64>::zeros(m, m);
-    for (c, k) in (0..m).rev().enumerate() {
-        for i in 0..m {
-            vectors[(i, c)] = u[(i, k)];
-        }
-    }
-    Ok((theta, vectors))
 }
 
 /// The lowest `count` eigenpairs of `K phi = w^2 M phi`, ascending, mass-normalised, given
@@ -150,7 +135,8 @@ pub fn lowest_modes(
         if check {
             let (theta, s) = tridiagonal_eigen(&alpha, &beta[..m - 1])?;
             let converged = (0..count.min(m)).all(|i| {
-                theta[i] > 0.0 && (b * s[(m - 1, i)]).abs() <= LANCZOS_RESIDUAL_TOLERANCE * theta[i]
+                theta[i] > 0.0
+                    && (b * s[(m - 1) * m + i]).abs() <= LANCZOS_RESIDUAL_TOLERANCE * theta[i]
             });
             if exhausted && m < count {
                 return Err(NumericalError::NoConvergence {
@@ -179,13 +165,15 @@ pub fn lowest_modes(
     })
 }
 
+/// The Ritz pairs `x_k = Q s_k` of the first `count` Ritz values (`s` row-major, `m x m`).
 fn ritz_pairs(
     q: &[Vec<f64>],
     theta: &[f64],
-    s: &Mat<f64>,
+    s: &[f64],
     count: usize,
 ) -> Result<ModalBasis, NumericalError> {
     let n = q[0].len();
+    let m = q.len();
     let mut angular_frequency = Vec::with_capacity(count);
     let mut shapes = Vec::with_capacity(count);
     for (k, &mu) in theta.iter().enumerate().take(count) {
@@ -197,7 +185,7 @@ fn ritz_pairs(
         }
         let mut x = vec![0.0; n];
         for (i, qi) in q.iter().enumerate() {
-            axpy(s[(i, k)], qi, &mut x);
+            axpy(s[i * m + k], qi, &mut x);
         }
         angular_frequency.push(1.0 / mu.sqrt());
         shapes.push(x);

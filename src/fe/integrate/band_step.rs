@@ -752,6 +752,10 @@ unsafe fn correct<V: Lanes>(
     }
 }
 
+/// Passes 1 and 2 in AVX-512 registers: [`independent`]'s operations, with the predicted
+/// `u~`, `v~` of the blocks before, at and after the current one kept in registers and the
+/// seven shifted windows of a row's products cut from them by lane rotations
+/// (`valignq`), instead of unaligned loads from stored vectors.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
 fn independent_avx512(
@@ -760,8 +764,99 @@ fn independent_avx512(
     state: (&[f64], &[f64], &[f64]),
     predictor: [f64; 3],
 ) {
-    // SAFETY: compiled for, and called only on, AVX-512F.
-    unsafe { independent::<x86::Avx512>(s, load_scale, state, predictor) }
+    use std::arch::x86_64::*;
+    let n = s.n;
+    let (u, v, a) = state;
+    let (u, v, a) = (&u[..n], &v[..n], &a[..n]);
+    let blocks = s.coefficients.len();
+    assert!(
+        blocks == n.div_ceil(BLOCK)
+            && s.load.len() == blocks * BLOCK
+            && s.rhs.len() == blocks * BLOCK
+            && s.regular.len() == blocks
+    );
+    let [cu1, cu2, cv] = predictor;
+    let (c1, c2, c3) = (_mm512_set1_pd(cu1), _mm512_set1_pd(cu2), _mm512_set1_pd(cv));
+    // the predicted block b (zero past the last row: masked loads read nothing there)
+    let predicted = |b: usize| -> (__m512d, __m512d) {
+        let lo = b * BLOCK;
+        if lo >= n {
+            return (_mm512_setzero_pd(), _mm512_setzero_pd());
+        }
+        let rows = (n - lo).min(BLOCK);
+        let mask: __mmask8 = if rows == BLOCK {
+            0xff
+        } else {
+            (1u8 << rows) - 1
+        };
+        // SAFETY: the mask covers rows lo..lo + rows, below n in every slice.
+        let (ui, vi, ai) = unsafe {
+            (
+                _mm512_maskz_loadu_pd(mask, u.as_ptr().add(lo)),
+                _mm512_maskz_loadu_pd(mask, v.as_ptr().add(lo)),
+                _mm512_maskz_loadu_pd(mask, a.as_ptr().add(lo)),
+            )
+        };
+        (
+            _mm512_add_pd(
+                _mm512_add_pd(ui, _mm512_mul_pd(c1, vi)),
+                _mm512_mul_pd(c2, ai),
+            ),
+            _mm512_add_pd(vi, _mm512_mul_pd(c3, ai)),
+        )
+    };
+    // x_(i-3+m) for the lanes i of `cur`, in TERM_OFFSETS' order (m - 3 = 0, 1, 2, 3, -1,
+    // -2, -3): [prev[8+d..], cur[..8+d]] below, [cur[d..], next[..d]] above
+    let windows = |prev: __m512d, cur: __m512d, next: __m512d| -> [__m512d; TERMS] {
+        let (p, c, x) = (
+            _mm512_castpd_si512(prev),
+            _mm512_castpd_si512(cur),
+            _mm512_castpd_si512(next),
+        );
+        [
+            cur,
+            _mm512_castsi512_pd(_mm512_alignr_epi64::<1>(x, c)),
+            _mm512_castsi512_pd(_mm512_alignr_epi64::<2>(x, c)),
+            _mm512_castsi512_pd(_mm512_alignr_epi64::<3>(x, c)),
+            _mm512_castsi512_pd(_mm512_alignr_epi64::<7>(c, p)),
+            _mm512_castsi512_pd(_mm512_alignr_epi64::<6>(c, p)),
+            _mm512_castsi512_pd(_mm512_alignr_epi64::<5>(c, p)),
+        ]
+    };
+    // SAFETY: each plane holds 8 doubles.
+    let pattern: [__m512d; PLANES] =
+        std::array::from_fn(|t| unsafe { _mm512_loadu_pd(s.pattern[t].as_ptr()) });
+    let scale = _mm512_set1_pd(load_scale);
+    let zero = _mm512_setzero_pd();
+    let (mut up_prev, mut vp_prev) = (zero, zero);
+    let (mut up_cur, mut vp_cur) = predicted(0);
+    for b in 0..blocks {
+        let (up_next, vp_next) = predicted(b + 1);
+        let planes: [__m512d; PLANES] = if s.regular[b] {
+            pattern
+        } else {
+            // SAFETY: as above.
+            std::array::from_fn(|t| unsafe { _mm512_loadu_pd(s.coefficients[b][t].as_ptr()) })
+        };
+        let vs = windows(vp_prev, vp_cur, vp_next);
+        let us = windows(up_prev, up_cur, up_next);
+        let (mut pc, mut pk) = (
+            _mm512_mul_pd(planes[0], vs[0]),
+            _mm512_mul_pd(planes[TERMS], us[0]),
+        );
+        for t in 1..TERMS {
+            pc = _mm512_add_pd(pc, _mm512_mul_pd(planes[t], vs[t]));
+            pk = _mm512_add_pd(pk, _mm512_mul_pd(planes[TERMS + t], us[t]));
+        }
+        let lo = b * BLOCK;
+        // SAFETY: `load` and `rhs` hold whole blocks.
+        unsafe {
+            let load = _mm512_loadu_pd(s.load.as_ptr().add(lo));
+            let r = _mm512_sub_pd(_mm512_sub_pd(_mm512_mul_pd(scale, load), pc), pk);
+            _mm512_storeu_pd(s.rhs.as_mut_ptr().add(lo), r);
+        }
+        (up_prev, vp_prev, up_cur, vp_cur) = (up_cur, vp_cur, up_next, vp_next);
+    }
 }
 
 #[cfg(target_arch = "x86_64")]

@@ -273,11 +273,16 @@ impl PiecewiseLinear {
         let mut values = Vec::new();
         let mut lines = Vec::new();
         let mut line_of = LineCounter::new(text.as_bytes());
-        for row in reader.records() {
-            let row = row.map_err(|e| {
+        // one record reused for every row (no allocation per row)
+        let mut row = csv::StringRecord::new();
+        loop {
+            let more = reader.read_record(&mut row).map_err(|e| {
                 let line = e.position().map_or(0, |p| line_of.line_at(p.byte()));
                 rec_err(line, format!("malformed row: {e}"))
             })?;
+            if !more {
+                break;
+            }
             let line = row.position().map_or(0, |p| line_of.line_at(p.byte()));
             if row.len() != 2 {
                 return Err(rec_err(

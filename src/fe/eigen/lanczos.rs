@@ -133,10 +133,10 @@ pub fn lowest_modes(
         let check = m >= count
             && (exhausted || m % CONVERGENCE_CHECK_INTERVAL.max(m / 8) == 0 || m == max_steps);
         if check {
-            let (theta, s) = tridiagonal_eigen(&alpha, &beta[..m - 1])?;
+            // the residuals need only the vectors' last components
+            let (theta, last) = tridiagonal_eigen(&alpha, &beta[..m - 1], 1)?;
             let converged = (0..count.min(m)).all(|i| {
-                theta[i] > 0.0
-                    && (b * s[(m - 1) * m + i]).abs() <= LANCZOS_RESIDUAL_TOLERANCE * theta[i]
+                theta[i] > 0.0 && (b * last[i]).abs() <= LANCZOS_RESIDUAL_TOLERANCE * theta[i]
             });
             if exhausted && m < count {
                 return Err(NumericalError::NoConvergence {
@@ -148,6 +148,7 @@ pub fn lowest_modes(
                 });
             }
             if converged || exhausted {
+                let (theta, s) = tridiagonal_eigen(&alpha, &beta[..m - 1], m)?;
                 return ritz_pairs(&q[..m], &theta, &s, count);
             }
         }

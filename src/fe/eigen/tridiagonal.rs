@@ -13,20 +13,25 @@ use crate::error::NumericalError;
 /// cubic convergence of the shifted QL needs two or three).
 const MAX_SWEEPS_PER_EIGENVALUE: usize = 30;
 
-/// The eigenvalues of `T`, descending, and the eigenvectors as the columns of the
-/// row-major `m x m` matrix (`vectors[i * m + k]` = component `i` of vector `k`).
+/// The eigenvalues of `T`, descending, and the last `rows` rows of the eigenvector matrix
+/// (row-major, `rows x m`: `vectors[r * m + k]` = component `m - rows + r` of vector `k`):
+/// `rows = m` gives every vector, `rows = 1` only their last components (what Lanczos's
+/// convergence test reads), at `O(m^2)` instead of `O(m^3)`.
 pub fn tridiagonal_eigen(
     alpha: &[f64],
     beta: &[f64],
+    rows: usize,
 ) -> Result<(Vec<f64>, Vec<f64>), NumericalError> {
     let m = alpha.len();
     assert!(beta.len() + 1 == m || (m == 0 && beta.is_empty()));
+    assert!(rows <= m);
     let mut d = alpha.to_vec();
     // e[i] couples i and i + 1; e[m - 1] = 0
     let mut e: Vec<f64> = beta.iter().copied().chain(std::iter::once(0.0)).collect();
-    let mut z = vec![0.0; m * m];
-    for i in 0..m {
-        z[i * m + i] = 1.0;
+    // the last `rows` rows of the accumulated rotations, starting from the identity's
+    let mut z = vec![0.0; rows * m];
+    for r in 0..rows {
+        z[r * m + m - rows + r] = 1.0;
     }
     for l in 0..m {
         let mut sweeps = 0;
@@ -77,7 +82,7 @@ pub fn tridiagonal_eigen(
                 p = s * r;
                 d[i + 1] = g + p;
                 g = c * r - b;
-                for k in 0..m {
+                for k in 0..rows {
                     let (zi, zi1) = (z[k * m + i], z[k * m + i + 1]);
                     z[k * m + i + 1] = s * zi + c * zi1;
                     z[k * m + i] = c * zi - s * zi1;
@@ -100,10 +105,10 @@ pub fn tridiagonal_eigen(
     let mut order: Vec<usize> = (0..m).collect();
     order.sort_by(|&a, &b| d[b].total_cmp(&d[a]));
     let theta = order.iter().map(|&k| d[k]).collect();
-    let mut vectors = vec![0.0; m * m];
+    let mut vectors = vec![0.0; rows * m];
     for (c, &k) in order.iter().enumerate() {
-        for i in 0..m {
-            vectors[i * m + c] = z[i * m + k];
+        for r in 0..rows {
+            vectors[r * m + c] = z[r * m + k];
         }
     }
     Ok((theta, vectors))
@@ -126,7 +131,10 @@ mod tests {
             if m > 6 {
                 beta[3] = 0.0; // a split
             }
-            let (theta, v) = tridiagonal_eigen(&alpha, &beta).unwrap();
+            let (theta, v) = tridiagonal_eigen(&alpha, &beta, m).unwrap();
+            let (theta_last, last) = tridiagonal_eigen(&alpha, &beta, 1).unwrap();
+            assert_eq!(theta, theta_last, "the same rotations with fewer rows");
+            assert_eq!(last, v[(m - 1) * m..], "the last row alone");
             let mut t = Mat::<f64>::zeros(m, m);
             for i in 0..m {
                 t[(i, i)] = alpha[i];

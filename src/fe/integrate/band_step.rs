@@ -832,22 +832,27 @@ fn independent_avx512(
     let (mut up_cur, mut vp_cur) = predicted(0);
     for b in 0..blocks {
         let (up_next, vp_next) = predicted(b + 1);
-        let planes: [__m512d; PLANES] = if s.regular[b] {
-            pattern
-        } else {
-            // SAFETY: as above.
-            std::array::from_fn(|t| unsafe { _mm512_loadu_pd(s.coefficients[b][t].as_ptr()) })
-        };
         let vs = windows(vp_prev, vp_cur, vp_next);
         let us = windows(up_prev, up_cur, up_next);
-        let (mut pc, mut pk) = (
-            _mm512_mul_pd(planes[0], vs[0]),
-            _mm512_mul_pd(planes[TERMS], us[0]),
-        );
-        for t in 1..TERMS {
-            pc = _mm512_add_pd(pc, _mm512_mul_pd(planes[t], vs[t]));
-            pk = _mm512_add_pd(pk, _mm512_mul_pd(planes[TERMS + t], us[t]));
-        }
+        let product = |planes: &[__m512d; PLANES]| {
+            let (mut pc, mut pk) = (
+                _mm512_mul_pd(planes[0], vs[0]),
+                _mm512_mul_pd(planes[TERMS], us[0]),
+            );
+            for t in 1..TERMS {
+                pc = _mm512_add_pd(pc, _mm512_mul_pd(planes[t], vs[t]));
+                pk = _mm512_add_pd(pk, _mm512_mul_pd(planes[TERMS + t], us[t]));
+            }
+            (pc, pk)
+        };
+        let (pc, pk) = if s.regular[b] {
+            product(&pattern)
+        } else {
+            // SAFETY: as above.
+            product(&std::array::from_fn(|t| unsafe {
+                _mm512_loadu_pd(s.coefficients[b][t].as_ptr())
+            }))
+        };
         let lo = b * BLOCK;
         // SAFETY: `load` and `rhs` hold whole blocks.
         unsafe {

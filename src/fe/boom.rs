@@ -33,8 +33,8 @@ pub fn check_elements(
     }
 }
 
-/// Modes solved at least (the report's and the Rayleigh fit's: fitting modes must lie among
-/// them); [`DampedBoom::with_modes`] asks for more.
+/// Modes [`DampedBoom::new`] solves (the report's table and any Rayleigh fit up to mode 24);
+/// [`DampedBoom::with_modes`] solves what its caller reads.
 pub const LARGE_MESH_MODES: usize = 24;
 
 /// The FE boom with its damping.
@@ -42,8 +42,8 @@ pub const LARGE_MESH_MODES: usize = 24;
 pub struct DampedBoom {
     /// K, M and the rigid inertia load.
     pub beam: ClampedBeam,
-    /// The mesh's lowest modes (at least [`LARGE_MESH_MODES`], or all of them under modal
-    /// damping).
+    /// The mesh's lowest modes (as many as asked for and the Rayleigh fit's, or all of them
+    /// under modal damping).
     pub modes: BeamModes,
     /// The damping model used.
     pub damping_model: DampingModel,
@@ -77,9 +77,10 @@ impl DampedBoom {
         Self::with_modes(mesh, damping_model, damping_ratio, LARGE_MESH_MODES, 0.0)
     }
 
-    /// As [`DampedBoom::new`], solving at least `count` modes and at least one above
-    /// `cover_angular_frequency` (rad/s; a step guard's or a modal path's band), or every mode
-    /// under modal damping (dense).
+    /// As [`DampedBoom::new`], solving at least `count` modes, the Rayleigh fit's two and at
+    /// least one above `cover_angular_frequency` (rad/s; a step guard's or a modal path's
+    /// band), or every mode under modal damping (dense). A run asks for the modes it reports
+    /// and retains: 24 by default cost a 400-element run 1.4 ms more of Lanczos (issue 14).
     pub fn with_modes(
         mesh: BeamMesh,
         damping_model: DampingModel,
@@ -91,7 +92,11 @@ impl DampedBoom {
         let beam = mesh.assemble();
         let modes = match damping_model {
             DampingModel::Modal if beam.mass.order() <= DENSE_MODAL_MAX_DOFS => beam_modes(&beam)?,
-            _ => beam_modes_covering(&beam, count.max(LARGE_MESH_MODES), cover_angular_frequency)?,
+            _ => beam_modes_covering(
+                &beam,
+                count.max(damping_model.highest_fitting_mode()),
+                cover_angular_frequency,
+            )?,
         };
         let w = &modes.basis.angular_frequency;
         if matches!(damping_model, DampingModel::Modal) && w.len() < beam.mass.order() {

@@ -110,6 +110,18 @@ impl Default for DampingModel {
 }
 
 impl DampingModel {
+    /// The highest mode the damping reads: the Rayleigh fit's second mode, or 0 (modal
+    /// damping reads every mode, which its boom solves densely).
+    pub fn highest_fitting_mode(&self) -> usize {
+        match *self {
+            DampingModel::Rayleigh {
+                first_mode,
+                second_mode,
+            } => first_mode.max(second_mode),
+            DampingModel::Modal => 0,
+        }
+    }
+
     /// Checks the fitting modes against the number of FE modes.
     pub fn validate(&self, mode_count: usize) -> Result<(), InputError> {
         if let DampingModel::Rayleigh {

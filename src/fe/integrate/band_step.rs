@@ -1,32 +1,34 @@
 //! The Newmark/HHT step on a band of half-bandwidth 3 without border rows (the one-way boom
 //! under Rayleigh damping, the peer problem): the unfused sequence of [`super::newmark`]
-//! (predict, `r = c b - C v~ - K u~`, solve `S a+ = r`, correct) with `S` factorised in the
-//! twisted order ([`TwistedLdl`]), in five passes over the DOFs:
+//! (predict, `r = c b - C v~ - K u~`, solve `S a+ = r`, correct) with `S` split into two
+//! halves and a separator, each half factorised in the twisted order ([`SplitTwisted`]), in
+//! four passes over the DOFs:
 //!
-//! 1. predict `u~ = u + c_u1 v + c_u2 a`, `v~ = v + c_v a` into padded vectors;
+//! 1. predict `u~ = u + c_u1 v + c_u2 a`, `v~ = v + c_v a` (AVX-512: kept in registers);
 //! 2. `r_i = c b_i - (C v~)_i - (K u~)_i` in blocks of [`BLOCK`] rows, each row's products
 //!    summed as [`band_row_product`] sums them; a block whose coefficients repeat the
 //!    matrix's periodic pattern bit for bit (every block of a uniform mesh but the first and
 //!    the last: the element matrices are the same) takes them from registers instead of
-//!    memory, which halves the step's memory traffic;
-//! 3. forward substitution over the twisted factor's two chains side by side (the top rows
-//!    downwards, the bottom rows upwards), then the three junction rows, scaled by `1/D`;
-//! 4. backward substitution: the junction rows, then the two chains side by side, giving
-//!    `a+` in row order;
-//! 5. the corrector `u += dt v + b1 a + b2 a+`, `v += g1 a + g a+`, `a = a+`.
+//!    memory;
+//! 3. the split solve: forward and backward substitution over the two halves' four chains
+//!    (each half's top rows downwards and bottom rows upwards) side by side in one AVX
+//!    register, the junction rows one by one, then the separator's `w x w` Schur system;
+//! 4. the split solve's correction `a+ = z - G x_S` and the corrector `u += dt v + b1 a +
+//!    b2 a+`, `v += g1 a + g a+`, `a = a+`.
 //!
-//! Passes 1, 2 and 5 have no dependence between rows: one code, compiled for AVX-512, AVX2
+//! Passes 1, 2 and 4 have no dependence between rows: one code, compiled for AVX-512, AVX2
 //! and the portable lanes, chosen at run time ([`SimdLevel::detect`]); none uses a fused
-//! multiply-add, so every level gives the same bits (tested). Passes 3 and 4 are the solve's
-//! dependency chains, one multiply and one subtraction per row on each chain's critical path:
-//! the twisted order runs two of them at once, which halves the latency that bounds the
-//! step. The result is [`TwistedLdl::solve_in_place`]'s bit for bit (tested); against the
-//! row-by-row `L D L^T` of [`crate::fe::linalg::BandedLdl`] it differs by rounding only.
+//! multiply-add, so every level gives the same bits (tested). Pass 3's substitutions are the
+//! solve's dependency chains, one multiply and one subtraction per row on each chain's
+//! critical path: four at once instead of one quarters the latency that bounds the step. The
+//! result is [`SplitTwisted::solve_in_place`]'s bit for bit (tested); against the row-by-row
+//! `L D L^T` of [`crate::fe::linalg::BandedLdl`] it differs by rounding only.
 //!
 //! [`band_row_product`]: crate::fe::linalg::banded::band_row_product
 
 use crate::fe::linalg::banded::HALF_BANDWIDTH;
-use crate::fe::linalg::{BandedBordered, TwistedLdl};
+use crate::fe::linalg::split_twisted::back_substitute;
+use crate::fe::linalg::{BandedBordered, SplitTwisted, TwistedLdl, MAX_SEPARATOR};
 
 const PAD: usize = HALF_BANDWIDTH;
 type Row = [f64; HALF_BANDWIDTH + 1];
@@ -92,7 +94,10 @@ type CoefficientBlock = [[f64; BLOCK]; PLANES];
 #[derive(Debug, Clone)]
 pub struct BandStep {
     n: usize,
-    factor: TwistedLdl,
+    /// `S`, split and factorised twisted.
+    split: SplitTwisted,
+    /// Its halves by quads of positions.
+    quads: QuadFactor,
     /// `C` and `K` by blocks of rows; rows past `n` are zero.
     coefficients: Vec<CoefficientBlock>,
     /// The periodic pattern (block 1's coefficients) and which blocks repeat it bit for bit.
@@ -106,10 +111,8 @@ pub struct BandStep {
     v_predicted: Vec<f64>,
     /// The right-hand side in rows (whole blocks).
     rhs: Vec<f64>,
-    /// The twisted factor by pairs of positions.
-    paired: PairedFactor,
-    /// The forward result by pairs of positions.
-    work: Vec<[f64; 2]>,
+    /// The forward result by quads of positions.
+    work: Vec<[f64; 4]>,
     /// `a+` in rows.
     accel: Vec<f64>,
     level: SimdLevel,
@@ -149,14 +152,14 @@ impl BandStep {
         damping: &BandedBordered,
         stiffness: &BandedBordered,
         load: &[f64],
-        factor: TwistedLdl,
+        split: SplitTwisted,
     ) -> Option<Self> {
         let n = damping.band_rows();
         if damping.border_rows() != 0
             || stiffness.border_rows() != 0
             || stiffness.band_rows() != n
             || load.len() != n
-            || factor.order() != n
+            || split.order() != n
         {
             return None;
         }
@@ -192,9 +195,9 @@ impl BandStep {
         padded_load[..n].copy_from_slice(load);
         Some(Self {
             n,
-            paired: PairedFactor::new(&factor),
-            work: vec![[0.0; 2]; factor.top_rows()],
-            factor,
+            quads: QuadFactor::new(&split),
+            work: vec![[0.0; 4]; split.halves()[0].top_rows()],
+            split,
             coefficients,
             pattern,
             regular,
@@ -252,22 +255,26 @@ impl BandStep {
                 independent::<[f64; BLOCK]>(self, load_scale, (&*u, &*v, &*a), predictor)
             },
         }
-        solve::<ChainPair>(
-            &self.factor,
-            &self.paired,
-            &self.rhs[..n],
-            &mut self.work,
-            &mut self.accel,
-        );
+        let (split, quads, rhs) = (&self.split, &self.quads, &self.rhs[..n]);
+        let (work, z) = (&mut self.work, &mut self.accel);
+        let xs = match self.level {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: as above (AVX-512F includes AVX2).
+            SimdLevel::Avx512 | SimdLevel::Avx2 => unsafe {
+                solve_avx2(split, quads, rhs, work, z)
+            },
+            _ => solve::<[f64; 4]>(split, quads, rhs, work, z),
+        };
+        let z = &self.accel[..];
         match self.level {
             #[cfg(target_arch = "x86_64")]
             // SAFETY: as above.
-            SimdLevel::Avx512 => unsafe { correct_avx512(&self.accel, (u, v, a), corrector) },
+            SimdLevel::Avx512 => unsafe { correct_avx512(z, split, &xs, (u, v, a), corrector) },
             #[cfg(target_arch = "x86_64")]
             // SAFETY: as above.
-            SimdLevel::Avx2 => unsafe { correct_avx2(&self.accel, (u, v, a), corrector) },
+            SimdLevel::Avx2 => unsafe { correct_avx2(z, split, &xs, (u, v, a), corrector) },
             // SAFETY: as above.
-            _ => unsafe { correct::<[f64; BLOCK]>(&self.accel, (u, v, a), corrector) },
+            _ => unsafe { correct::<[f64; BLOCK]>(z, split, &xs, (u, v, a), corrector) },
         }
     }
 }
@@ -501,92 +508,81 @@ unsafe fn independent<V: Lanes>(
     }
 }
 
-/// Two doubles, the top and the bottom chain's, with `f64`'s IEEE operations lane by lane.
-trait Pair: Copy {
-    fn new(top: f64, bottom: f64) -> Self;
-    fn top(self) -> f64;
-    fn bottom(self) -> f64;
+/// Four doubles, the chains of the split factor's two halves (each half's top and bottom
+/// chain), with `f64`'s IEEE operations lane by lane.
+trait Quad: Copy {
+    fn new(x: [f64; 4]) -> Self;
+    fn lanes(self) -> [f64; 4];
     fn sub(self, other: Self) -> Self;
     fn mul(self, other: Self) -> Self;
 }
 
-/// The portable pair.
-impl Pair for [f64; 2] {
+/// The portable quad.
+impl Quad for [f64; 4] {
     #[inline(always)]
-    fn new(top: f64, bottom: f64) -> Self {
-        [top, bottom]
+    fn new(x: [f64; 4]) -> Self {
+        x
     }
     #[inline(always)]
-    fn top(self) -> f64 {
-        self[0]
-    }
-    #[inline(always)]
-    fn bottom(self) -> f64 {
-        self[1]
+    fn lanes(self) -> [f64; 4] {
+        self
     }
     #[inline(always)]
     fn sub(self, o: Self) -> Self {
-        [self[0] - o[0], self[1] - o[1]]
+        std::array::from_fn(|l| self[l] - o[l])
     }
     #[inline(always)]
     fn mul(self, o: Self) -> Self {
-        [self[0] * o[0], self[1] * o[1]]
+        std::array::from_fn(|l| self[l] * o[l])
     }
 }
 
-/// One SSE2 register (every x86-64 processor has SSE2).
+/// One AVX register (used only in functions compiled for AVX2, reached only after
+/// [`SimdLevel::detect`] found it).
 #[cfg(target_arch = "x86_64")]
-impl Pair for std::arch::x86_64::__m128d {
+impl Quad for std::arch::x86_64::__m256d {
     #[inline(always)]
-    fn new(top: f64, bottom: f64) -> Self {
-        // SAFETY: SSE2 is part of x86-64.
-        unsafe { std::arch::x86_64::_mm_set_pd(bottom, top) }
+    fn new(x: [f64; 4]) -> Self {
+        // SAFETY: see the impl's doc.
+        unsafe { std::arch::x86_64::_mm256_loadu_pd(x.as_ptr()) }
     }
     #[inline(always)]
-    fn top(self) -> f64 {
+    fn lanes(self) -> [f64; 4] {
+        let mut x = [0.0; 4];
         // SAFETY: as above.
-        unsafe { std::arch::x86_64::_mm_cvtsd_f64(self) }
-    }
-    #[inline(always)]
-    fn bottom(self) -> f64 {
-        // SAFETY: as above.
-        unsafe { std::arch::x86_64::_mm_cvtsd_f64(std::arch::x86_64::_mm_unpackhi_pd(self, self)) }
+        unsafe { std::arch::x86_64::_mm256_storeu_pd(x.as_mut_ptr(), self) };
+        x
     }
     #[inline(always)]
     fn sub(self, o: Self) -> Self {
         // SAFETY: as above.
-        unsafe { std::arch::x86_64::_mm_sub_pd(self, o) }
+        unsafe { std::arch::x86_64::_mm256_sub_pd(self, o) }
     }
     #[inline(always)]
     fn mul(self, o: Self) -> Self {
         // SAFETY: as above.
-        unsafe { std::arch::x86_64::_mm_mul_pd(self, o) }
+        unsafe { std::arch::x86_64::_mm256_mul_pd(self, o) }
     }
 }
 
-/// The pair type of this target.
-#[cfg(target_arch = "x86_64")]
-type ChainPair = std::arch::x86_64::__m128d;
-/// The pair type of this target.
-#[cfg(not(target_arch = "x86_64"))]
-type ChainPair = [f64; 2];
-
-/// The twisted factor by pairs of positions `(s, m + s)`, the top chain's row beside the
-/// bottom chain's, for the substitutions' paired loops.
+/// The split factor's halves by quads of positions: lanes `[left s, left m + s, right s,
+/// right m + s]` (each half's top chain's row beside its bottom chain's), for the
+/// substitutions' four-lane loops.
 #[derive(Debug, Clone)]
-struct PairedFactor {
-    /// `rows[s][k] = [L_top, L_bottom]` of `TwistedLdl::padded_rows()[s][k]` and `[m + s][k]`,
-    /// `s = 0..m + 3` (the bottom lane reads three pairs past the top chain's end; the top
-    /// lane's entries there are zero where the top chain reads them).
-    rows: Vec<[[f64; 2]; HALF_BANDWIDTH + 1]>,
+struct QuadFactor {
+    /// `rows[s][k]`: entry `k` of the four positions' factor rows, `s = 0..m + 3` (the
+    /// bottom lanes read three quads past the top chains' end; the top lanes' entries there
+    /// are zero where the top chains read them).
+    rows: Vec<[[f64; 4]; HALF_BANDWIDTH + 1]>,
 }
 
-impl PairedFactor {
-    fn new(t: &TwistedLdl) -> Self {
-        let f = t.padded_rows();
-        let m = t.top_rows();
+impl QuadFactor {
+    fn new(split: &SplitTwisted) -> Self {
+        let [l, r] = split.halves();
+        let (fl, fr) = (l.padded_rows(), r.padded_rows());
+        let m = l.top_rows();
         let rows = (0..m + HALF_BANDWIDTH)
-            .map(|s| std::array::from_fn(|k| [f[s][k], f[m + s][k]]))
+            .map(|s| std::array::from_fn(|k| [fl[s][k], fl[m + s][k], fr[s][k], fr[m + s][k]]))
             .collect();
         Self { rows }
     }
@@ -604,134 +600,191 @@ fn backward_row(fw: &[Row], x: [f64; 3], w: f64) -> f64 {
     w - fw[3][0] * x[0] - fw[2][1] * x[1] - fw[1][2] * x[2]
 }
 
-/// A pair's lanes as a [`Pair`].
+/// One half's rows past the four-lane loops, forward: the bottom body's last row when it is
+/// one longer, then the junction (positions `nh-3..`, rows `m+2, m+1, m`); `ty`, `by` the
+/// chains' last three results, `tail` the scaled results from position `2m` on.
 #[inline(always)]
-fn pair<P: Pair>(x: [f64; 2]) -> P {
-    P::new(x[0], x[1])
-}
-
-/// Passes 3 and 4: `S a+ = r` by the twisted factor, its two chains side by side in one
-/// [`Pair`], with the operations of [`TwistedLdl::solve_in_place`] in its order. `rhs` and
-/// `accel` are in rows; `work` holds the forward result by pairs.
-#[inline(always)]
-fn solve<P: Pair>(
-    t: &TwistedLdl,
-    paired: &PairedFactor,
-    rhs: &[f64],
-    work: &mut [[f64; 2]],
-    accel: &mut [f64],
-) {
-    let n = t.order();
+fn forward_tail(t: &TwistedLdl, rhs: &[f64], ty: [f64; 3], mut by: [f64; 3], tail: &mut [f64]) {
+    let nh = t.order();
     let h = HALF_BANDWIDTH;
-    let f = &t.padded_rows()[..n + h];
+    let f = t.padded_rows();
     let m = t.top_rows();
-    let body = n - h - m;
-    let pr = &paired.rows[..m + h];
-    let (rhs, an) = (&rhs[..n], &mut accel[..n]);
-    let wp = &mut work[..m];
-    // forward: the pairs (top position s = row s, bottom position m + s = row n-1-s)...
-    let zero = P::new(0.0, 0.0);
-    let (mut y3, mut y2, mut y1) = (zero, zero, zero);
-    for s in 0..m {
-        let fs = &pr[s];
-        let r = P::new(rhs[s], rhs[n - 1 - s]);
-        let y = r
-            .sub(pair::<P>(fs[0]).mul(y3))
-            .sub(pair::<P>(fs[1]).mul(y2))
-            .sub(pair::<P>(fs[2]).mul(y1));
-        (y3, y2, y1) = (y2, y1, y);
-        let w = y.mul(pair::<P>(fs[h]));
-        wp[s] = [w.top(), w.bottom()];
-    }
-    let ty = [y3.top(), y2.top(), y1.top()];
-    let mut by = [y3.bottom(), y2.bottom(), y1.bottom()];
-    // ... the bottom body's last row when it is one longer, then the junction (positions
-    // n-3.., rows m+2, m+1, m)
-    let mut tail_w = [0.0; HALF_BANDWIDTH + 1];
+    let body = nh - h - m;
     for s in m..body {
         let p = m + s;
-        let y = forward_row(&f[p], by, rhs[n - 1 - s]);
+        let y = forward_row(&f[p], by, rhs[nh - 1 - s]);
         by = [by[1], by[2], y];
-        tail_w[s - m] = y * f[p][h];
+        tail[s - m] = y * f[p][h];
     }
-    let spike = t.spike();
-    for (q, sp) in spike.iter().enumerate() {
-        let p = n - h + q;
+    for (q, sp) in t.spike().iter().enumerate() {
+        let p = nh - h + q;
         let mut y = forward_row(&f[p], by, rhs[m + h - 1 - q]);
         for (st, yt) in sp.iter().zip(ty) {
             y -= st * yt;
         }
         by = [by[1], by[2], y];
-        tail_w[body - m + q] = y * f[p][h];
+        tail[body - m + q] = y * f[p][h];
     }
-    // backward: the junction, the bottom body's extra row, ...
+}
+
+/// One half's rows before the four-lane loop, backward: the junction, the bottom body's
+/// extra row, then the last three pairs one by one (the top rows meet the junction through
+/// the spike); writes their results (rows of the half) and returns the chains' windows
+/// `(top, bottom)` for the loop.
+#[inline(always)]
+fn backward_head(
+    t: &TwistedLdl,
+    tail: &[f64],
+    pairs: impl Fn(usize) -> [f64; 2],
+    out: &mut [f64],
+) -> ([f64; 3], [f64; 3]) {
+    let nh = t.order();
+    let h = HALF_BANDWIDTH;
+    let f = t.padded_rows();
+    let m = t.top_rows();
+    let body = nh - h - m;
+    let spike = t.spike();
     let mut bx = [0.0; 3];
     let mut junction = [0.0; 3];
     for q in (0..h).rev() {
-        let p = n - h + q;
-        let x = backward_row(&f[p..p + 4], bx, tail_w[body - m + q]);
+        let p = nh - h + q;
+        let x = backward_row(&f[p..p + 4], bx, tail[body - m + q]);
         bx = [bx[1], bx[2], x];
         junction[q] = x;
-        an[m + h - 1 - q] = x;
+        out[m + h - 1 - q] = x;
     }
     for s in (m..body).rev() {
         let p = m + s;
-        let x = backward_row(&f[p..p + 4], bx, tail_w[s - m]);
+        let x = backward_row(&f[p..p + 4], bx, tail[s - m]);
         bx = [bx[1], bx[2], x];
-        an[n - 1 - s] = x;
+        out[nh - 1 - s] = x;
     }
-    // ... the last three pairs one by one (the top rows meet the junction through the
-    // spike), then the pairs
     let mut tx = [0.0; 3];
-    let peeled = h.min(m);
-    for s in (m - peeled..m).rev() {
-        let mut x = backward_row(&f[s..s + 4], tx, wp[s][0]);
+    for s in (m - h..m).rev() {
+        let w = pairs(s);
+        let mut x = backward_row(&f[s..s + 4], tx, w[0]);
         for (sp, xf) in spike.iter().zip(junction) {
             x -= sp[s + h - m] * xf;
         }
         tx = [tx[1], tx[2], x];
-        an[s] = x;
+        out[s] = x;
         let p = m + s;
-        let x = backward_row(&f[p..p + 4], bx, wp[s][1]);
+        let x = backward_row(&f[p..p + 4], bx, w[1]);
         bx = [bx[1], bx[2], x];
-        an[n - 1 - s] = x;
+        out[nh - 1 - s] = x;
     }
-    let (mut x3, mut x2, mut x1) = (
-        P::new(tx[0], bx[0]),
-        P::new(tx[1], bx[1]),
-        P::new(tx[2], bx[2]),
-    );
-    for s in (0..m - peeled).rev() {
-        let x = pair::<P>(wp[s])
-            .sub(pair::<P>(pr[s + 3][0]).mul(x3))
-            .sub(pair::<P>(pr[s + 2][1]).mul(x2))
-            .sub(pair::<P>(pr[s + 1][2]).mul(x1));
-        (x3, x2, x1) = (x2, x1, x);
-        an[s] = x.top();
-        an[n - 1 - s] = x.bottom();
-    }
+    (tx, bx)
 }
 
-/// Pass 5: `u += dt v + b1 a + b2 a+`, `v += g1 a + g a+`, `a = a+`.
+/// Passes 3 and 4: `S z = r` by the split factor's two twisted halves, their four chains side
+/// by side in one [`Quad`], with the operations of [`TwistedLdl::solve_in_place`] in its
+/// order, then the separator (`SplitTwisted::separator`); `accel` gets `z` in rows (the
+/// separator's rows `x_S`), and the correction `- G x_S` is left to the corrector. `work`
+/// holds the forward result by quads.
+#[inline(always)]
+fn solve<Q: Quad>(
+    split: &SplitTwisted,
+    quads: &QuadFactor,
+    rhs: &[f64],
+    work: &mut [[f64; 4]],
+    accel: &mut [f64],
+) -> [f64; MAX_SEPARATOR] {
+    let n = split.order();
+    let (c, w) = (split.half(), split.width());
+    let [tl, tr] = split.halves();
+    let nh = c;
+    let h = HALF_BANDWIDTH;
+    let m = tl.top_rows();
+    let off = c + w;
+    let qr = &quads.rows[..m + h];
+    let (rhs, an) = (&rhs[..n], &mut accel[..n]);
+    let wq = &mut work[..m];
+    // forward: the quads (top position s = row s, bottom position m + s = row nh-1-s, in
+    // each half)
+    let zero = Q::new([0.0; 4]);
+    let (mut y3, mut y2, mut y1) = (zero, zero, zero);
+    for s in 0..m {
+        let fs = &qr[s];
+        let r = Q::new([rhs[s], rhs[nh - 1 - s], rhs[off + s], rhs[off + nh - 1 - s]]);
+        let y = r
+            .sub(Q::new(fs[0]).mul(y3))
+            .sub(Q::new(fs[1]).mul(y2))
+            .sub(Q::new(fs[2]).mul(y1));
+        (y3, y2, y1) = (y2, y1, y);
+        wq[s] = y.mul(Q::new(fs[h])).lanes();
+    }
+    let (y3, y2, y1) = (y3.lanes(), y2.lanes(), y1.lanes());
+    let window = |l: usize| [y3[l], y2[l], y1[l]];
+    let mut tails = [[0.0; HALF_BANDWIDTH + 1]; 2];
+    forward_tail(tl, &rhs[..nh], window(0), window(1), &mut tails[0]);
+    forward_tail(tr, &rhs[off..], window(2), window(3), &mut tails[1]);
+    // backward: each half's head one by one, then the quads
+    let (ltx, lbx) = backward_head(tl, &tails[0], |s| [wq[s][0], wq[s][1]], &mut an[..nh]);
+    let (rtx, rbx) = backward_head(tr, &tails[1], |s| [wq[s][2], wq[s][3]], &mut an[off..]);
+    let (mut x3, mut x2, mut x1) = (
+        Q::new([ltx[0], lbx[0], rtx[0], rbx[0]]),
+        Q::new([ltx[1], lbx[1], rtx[1], rbx[1]]),
+        Q::new([ltx[2], lbx[2], rtx[2], rbx[2]]),
+    );
+    for s in (0..m - h).rev() {
+        let x = Q::new(wq[s])
+            .sub(Q::new(qr[s + 3][0]).mul(x3))
+            .sub(Q::new(qr[s + 2][1]).mul(x2))
+            .sub(Q::new(qr[s + 1][2]).mul(x1));
+        (x3, x2, x1) = (x2, x1, x);
+        let x = x.lanes();
+        an[s] = x[0];
+        an[nh - 1 - s] = x[1];
+        an[off + s] = x[2];
+        an[off + nh - 1 - s] = x[3];
+    }
+    let xs = split.separator(&rhs[c..c + w], an);
+    an[c..c + w].copy_from_slice(&xs[..w]);
+    xs
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn solve_avx2(
+    split: &SplitTwisted,
+    quads: &QuadFactor,
+    rhs: &[f64],
+    work: &mut [[f64; 4]],
+    accel: &mut [f64],
+) -> [f64; MAX_SEPARATOR] {
+    solve::<std::arch::x86_64::__m256d>(split, quads, rhs, work, accel)
+}
+
+/// Pass 5: `a+ = z - G x_S` (the split solve's last step, [`back_substitute`]'s
+/// expression), then `u += dt v + b1 a + b2 a+`, `v += g1 a + g a+`, `a = a+`.
 ///
 /// # Safety
 /// The processor must run `V`'s instructions.
 #[inline(always)]
 unsafe fn correct<V: Lanes>(
-    a_new: &[f64],
+    z: &[f64],
+    split: &SplitTwisted,
+    xs: &[f64; MAX_SEPARATOR],
     state: (&mut [f64], &mut [f64], &mut [f64]),
     corrector: [f64; 5],
 ) {
     let (u, v, a) = state;
-    let n = a_new.len();
+    let n = z.len();
     let (u, v, a) = (&mut u[..n], &mut v[..n], &mut a[..n]);
-    let [dt, b1, b2, g1, g] = corrector;
+    let g = split.g();
+    assert!(g.len() <= MAX_SEPARATOR && g.iter().all(|gk| gk.len() == n));
+    let [dt, b1, b2, g1, gm] = corrector;
     let c: [V; 5] = std::array::from_fn(|k| V::splat(corrector[k]));
+    let x: [V; MAX_SEPARATOR] = std::array::from_fn(|k| V::splat(xs[k]));
     let whole = n / BLOCK * BLOCK;
     for lo in (0..whole).step_by(BLOCK) {
         // SAFETY: rows lo..lo + 8 lie below n in every slice; the caller's contract.
         unsafe {
-            let an = V::load(a_new.as_ptr().add(lo));
+            let mut s = V::load(g[0].as_ptr().add(lo)).mul(x[0]);
+            for (k, gk) in g.iter().enumerate().skip(1) {
+                s = s.add(V::load(gk.as_ptr().add(lo)).mul(x[k]));
+            }
+            let an = V::load(z.as_ptr().add(lo)).sub(s);
             let (ui, vi, ai) = (
                 V::load(u.as_ptr().add(lo)),
                 V::load(v.as_ptr().add(lo)),
@@ -745,17 +798,13 @@ unsafe fn correct<V: Lanes>(
         }
     }
     for i in whole..n {
-        let an = a_new[i];
+        let an = back_substitute(z[i], g, i, xs);
         u[i] += dt * v[i] + b1 * a[i] + b2 * an;
-        v[i] += g1 * a[i] + g * an;
+        v[i] += g1 * a[i] + gm * an;
         a[i] = an;
     }
 }
 
-/// Passes 1 and 2 in AVX-512 registers: [`independent`]'s operations, with the predicted
-/// `u~`, `v~` of the blocks before, at and after the current one kept in registers and the
-/// seven shifted windows of a row's products cut from them by lane rotations
-/// (`valignq`), instead of unaligned loads from stored vectors.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
 fn independent_avx512(
@@ -878,14 +927,26 @@ fn independent_avx2(
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
-fn correct_avx512(a_new: &[f64], state: (&mut [f64], &mut [f64], &mut [f64]), c: [f64; 5]) {
+fn correct_avx512(
+    z: &[f64],
+    split: &SplitTwisted,
+    xs: &[f64; MAX_SEPARATOR],
+    state: (&mut [f64], &mut [f64], &mut [f64]),
+    c: [f64; 5],
+) {
     // SAFETY: compiled for, and called only on, AVX-512F.
-    unsafe { correct::<x86::Avx512>(a_new, state, c) }
+    unsafe { correct::<x86::Avx512>(z, split, xs, state, c) }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn correct_avx2(a_new: &[f64], state: (&mut [f64], &mut [f64], &mut [f64]), c: [f64; 5]) {
+fn correct_avx2(
+    z: &[f64],
+    split: &SplitTwisted,
+    xs: &[f64; MAX_SEPARATOR],
+    state: (&mut [f64], &mut [f64], &mut [f64]),
+    c: [f64; 5],
+) {
     // SAFETY: compiled for, and called only on, AVX2.
-    unsafe { correct::<x86::Avx2>(a_new, state, c) }
+    unsafe { correct::<x86::Avx2>(z, split, xs, state, c) }
 }

@@ -27,7 +27,7 @@ use super::drive::drive;
 use super::stepper::FixedStepper;
 use crate::error::{InputError, NumericalError};
 use crate::fe::linalg::{
-    BandVector, BandedBordered, BandedLdl, ProfileCholesky, SymmetricProfile, TwistedLdl,
+    BandVector, BandedBordered, BandedLdl, ProfileCholesky, SplitTwisted, SymmetricProfile,
 };
 use crate::fe::system::{LinearDynamics, SampledInput};
 
@@ -147,8 +147,8 @@ fn band_kernel(
     ) else {
         return Ok(None);
     };
-    if let Some(factor) = TwistedLdl::new(s, name)? {
-        if let Some(step) = BandStep::new(&damping, &stiffness, &system.load, factor) {
+    if let Some(split) = SplitTwisted::new(s, name)? {
+        if let Some(step) = BandStep::new(&damping, &stiffness, &system.load, split) {
             return Ok(Some(Kernel::Band { step }));
         }
     }
@@ -487,7 +487,7 @@ mod tests {
     }
 
     /// The five-pass band step, at every instruction set this processor runs, is the
-    /// unfused sequence (predict, pair product, twisted solve, update): the same
+    /// unfused sequence (predict, pair product, split twisted solve, update): the same
     /// floating-point operations, so the same bits, with the coefficients from memory or,
     /// for the periodic blocks, from registers.
     #[test]
@@ -495,15 +495,15 @@ mod tests {
         type Build = fn(usize, f64) -> SymmetricProfile;
         for level in SimdLevel::available() {
             for (build, periodic) in [(band as Build, false), (periodic_band as Build, true)] {
-                for n in [12usize, 13, 14, 15, 16, 17, 40, 61, 200] {
+                for n in [27usize, 28, 29, 30, 31, 40, 61, 200, 801] {
                     let (c, k, s) = (build(n, 0.7), build(n, 1.3), build(n, 2.1));
                     let (cb, kb) = (
                         BandedBordered::from_profile(&c).unwrap(),
                         BandedBordered::from_profile(&k).unwrap(),
                     );
-                    let twisted = TwistedLdl::new(&s, "S").unwrap().unwrap();
+                    let split = SplitTwisted::new(&s, "S").unwrap().unwrap();
                     let load: Vec<f64> = (0..n).map(|i| (i as f64 * 0.9).sin() - 0.3).collect();
-                    let mut five = BandStep::new(&cb, &kb, &load, twisted.clone())
+                    let mut five = BandStep::new(&cb, &kb, &load, split.clone())
                         .unwrap()
                         .with_level(level);
                     // block 1 is the pattern; a periodic band repeats it in every block but
@@ -531,7 +531,7 @@ mod tests {
                         BandedBordered::negated_pair_product(
                             &cb, &vp, &kb, &up, &load, scale, &mut rhs,
                         );
-                        twisted.solve_in_place(rhs.band_mut());
+                        split.solve_in_place(rhs.band_mut());
                         update(&mut u2, &mut v2, &mut a2, rhs.band(), corrector);
                         for (x, y) in [(&u1, &u2), (&v1, &v2), (&a1, &a2)] {
                             let bits =

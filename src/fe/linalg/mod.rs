@@ -3,7 +3,8 @@
 //! of the coupled system, the kernels of the Newmark step) and `cantilever_flexibility`
 //! (the clamped cantilever's `K^-1` by statics, exact at the nodes and free of the
 //! `eps (L/h)^4` loss of a factorised `K`) and `twisted` (the band's `L D L^T` in the twisted
-//! order: two substitution chains side by side, the Newmark band step's). A failed factorisation is a [`FactorError`]
+//! order: two substitution chains side by side) and `split_twisted` (two twisted halves and a
+//! separator: four chains, the Newmark band step's). A failed factorisation is a [`FactorError`]
 //! (`error`) carrying the matrix and the failing pivot index; it converts into
 //! [`crate::NumericalError::NotPositiveDefinite`] at the fe boundary.
 
@@ -11,10 +12,12 @@ pub(crate) mod banded;
 pub(crate) mod cantilever_flexibility;
 pub(crate) mod error;
 pub(crate) mod profile;
+pub(crate) mod split_twisted;
 pub(crate) mod twisted;
 
 pub use banded::{BandVector, BandedBordered, BandedLdl};
 pub use cantilever_flexibility::CantileverFlexibility;
 pub use error::FactorError;
 pub use profile::{ProfileCholesky, SymmetricProfile};
+pub use split_twisted::{SplitTwisted, MAX_SEPARATOR, SPLIT_MIN_ORDER};
 pub use twisted::{TwistedLdl, TWISTED_MIN_ORDER};

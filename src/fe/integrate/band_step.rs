@@ -13,7 +13,7 @@
 //! 3. the split solve: forward and backward substitution over the two halves' four chains
 //!    (each half's top rows downwards and bottom rows upwards) side by side in one AVX
 //!    register, the junction rows one by one, then the separator's `w x w` Schur system;
-//! 4. the split solve's correction `a+ = z - G x_S` and the corrector `u += dt v + b1 a +
+//! 4. the split solve's correction `a+ = z - H (C x_S)` and the corrector `u += dt v + b1 a +
 //!    b2 a+`, `v += g1 a + g a+`, `a = a+`.
 //!
 //! Passes 1, 2 and 4 have no dependence between rows: one code, compiled for AVX-512, AVX2
@@ -679,7 +679,7 @@ fn backward_head(
 /// Passes 3 and 4: `S z = r` by the split factor's two twisted halves, their four chains side
 /// by side in one [`Quad`], with the operations of [`TwistedLdl::solve_in_place`] in its
 /// order, then the separator (`SplitTwisted::separator`); `accel` gets `z` in rows (the
-/// separator's rows `x_S`), and the correction `- G x_S` is left to the corrector. `work`
+/// separator's rows `x_S`), and the correction `- H (C x_S)` is left to the corrector. `work`
 /// holds the forward result by quads.
 #[inline(always)]
 fn solve<Q: Quad>(
@@ -755,7 +755,7 @@ fn solve_avx2(
     solve::<std::arch::x86_64::__m256d>(split, quads, rhs, work, accel)
 }
 
-/// Pass 5: `a+ = z - G x_S` (the split solve's last step, [`back_substitute`]'s
+/// Pass 4: `a+ = z - H (C x_S)` (the split solve's last step, [`back_substitute`]'s
 /// expression), then `u += dt v + b1 a + b2 a+`, `v += g1 a + g a+`, `a = a+`.
 ///
 /// # Safety
@@ -771,37 +771,50 @@ unsafe fn correct<V: Lanes>(
     let (u, v, a) = state;
     let n = z.len();
     let (u, v, a) = (&mut u[..n], &mut v[..n], &mut a[..n]);
-    let g = split.g();
-    assert!(g.len() <= MAX_SEPARATOR && g.iter().all(|gk| gk.len() == n));
+    let h = split.h();
+    assert!(h.iter().all(|ht| ht.len() == n));
+    let (c, w) = (split.half(), split.width());
+    let [dl, dr] = split.corrections(xs);
     let [dt, b1, b2, g1, gm] = corrector;
-    let c: [V; 5] = std::array::from_fn(|k| V::splat(corrector[k]));
-    let x: [V; MAX_SEPARATOR] = std::array::from_fn(|k| V::splat(xs[k]));
-    let whole = n / BLOCK * BLOCK;
-    for lo in (0..whole).step_by(BLOCK) {
-        // SAFETY: rows lo..lo + 8 lie below n in every slice; the caller's contract.
-        unsafe {
-            let mut s = V::load(g[0].as_ptr().add(lo)).mul(x[0]);
-            for (k, gk) in g.iter().enumerate().skip(1) {
-                s = s.add(V::load(gk.as_ptr().add(lo)).mul(x[k]));
-            }
-            let an = V::load(z.as_ptr().add(lo)).sub(s);
-            let (ui, vi, ai) = (
-                V::load(u.as_ptr().add(lo)),
-                V::load(v.as_ptr().add(lo)),
-                V::load(a.as_ptr().add(lo)),
-            );
-            ui.add(c[0].mul(vi).add(c[1].mul(ai)).add(c[2].mul(an)))
-                .store(u.as_mut_ptr().add(lo));
-            vi.add(c[3].mul(ai).add(c[4].mul(an)))
-                .store(v.as_mut_ptr().add(lo));
-            an.store(a.as_mut_ptr().add(lo));
-        }
-    }
-    for i in whole..n {
-        let an = back_substitute(z[i], g, i, xs);
+    let k: [V; 5] = std::array::from_fn(|j| V::splat(corrector[j]));
+    let correct_row = |i: usize, an: f64, u: &mut [f64], v: &mut [f64], a: &mut [f64]| {
         u[i] += dt * v[i] + b1 * a[i] + b2 * an;
         v[i] += g1 * a[i] + gm * an;
         a[i] = an;
+    };
+    // the left half, the separator (x_S as it is), the right half
+    for (range, d) in [(0..c, Some(dl)), (c..c + w, None), (c + w..n, Some(dr))] {
+        let Some(d) = d else {
+            for (i, &zi) in z.iter().enumerate().take(range.end).skip(range.start) {
+                correct_row(i, zi, u, v, a);
+            }
+            continue;
+        };
+        let dv: [V; HALF_BANDWIDTH] = std::array::from_fn(|t| V::splat(d[t]));
+        let whole = range.start + (range.len() / BLOCK) * BLOCK;
+        for lo in (range.start..whole).step_by(BLOCK) {
+            // SAFETY: rows lo..lo + 8 lie below n in every slice; the caller's contract.
+            unsafe {
+                let s = V::load(h[0].as_ptr().add(lo))
+                    .mul(dv[0])
+                    .add(V::load(h[1].as_ptr().add(lo)).mul(dv[1]))
+                    .add(V::load(h[2].as_ptr().add(lo)).mul(dv[2]));
+                let an = V::load(z.as_ptr().add(lo)).sub(s);
+                let (ui, vi, ai) = (
+                    V::load(u.as_ptr().add(lo)),
+                    V::load(v.as_ptr().add(lo)),
+                    V::load(a.as_ptr().add(lo)),
+                );
+                ui.add(k[0].mul(vi).add(k[1].mul(ai)).add(k[2].mul(an)))
+                    .store(u.as_mut_ptr().add(lo));
+                vi.add(k[3].mul(ai).add(k[4].mul(an)))
+                    .store(v.as_mut_ptr().add(lo));
+                an.store(a.as_mut_ptr().add(lo));
+            }
+        }
+        for (i, &zi) in z.iter().enumerate().take(range.end).skip(whole) {
+            correct_row(i, back_substitute(zi, h, i, &d), u, v, a);
+        }
     }
 }
 

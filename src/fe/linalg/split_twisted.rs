@@ -4,13 +4,16 @@
 //!
 //! Rows: the left half `L = 0..c`, the separator `S = c..c+w` (`w = 3` or `4`, so that the
 //! halves have the same order `c = (n - w) / 2`), the right half `R = c+w..n`. `L` and `R`
-//! do not couple (the band is 3 wide), so with `G_L = A_LL^-1 A_LS`, `G_R = A_RR^-1 A_RS`
-//! (`w` solves each, once) and the Schur complement `Sigma = A_SS - A_SL G_L - A_SR G_R`
-//! (`w x w`, Cholesky-factorised once), a solve is
+//! do not couple (the band is 3 wide). `A_LS` is nonzero in the last three rows of `L` only,
+//! `A_LS = E_L C_L` (`E_L` those three unit columns, `C_L` their `3 x w` entries), so
+//! `G_L = A_LL^-1 A_LS = H_L C_L` with `H_L = A_LL^-1 E_L` (three solves, once); the same
+//! for `R` (its first three rows). With the Schur complement `Sigma = A_SS - A_SL G_L -
+//! A_SR G_R` (`w x w`, Cholesky-factorised once), a solve is
 //!
 //! 1. `z_L = A_LL^-1 r_L`, `z_R = A_RR^-1 r_R` (the two twisted solves, independent);
 //! 2. `x_S = Sigma^-1 (r_S - A_SL z_L - A_SR z_R)` (`A_SL` reaches three rows into `L`);
-//! 3. `x_L = z_L - G_L x_S`, `x_R = z_R - G_R x_S`.
+//! 3. `x_L = z_L - H_L (C_L x_S)`, `x_R = z_R - H_R (C_R x_S)`: three terms per row,
+//!    whatever `w`.
 //!
 //! [`SplitTwisted::solve_in_place`] does these steps one after the other: it is the reference
 //! of the stepping kernel (`fe::integrate::band_step`), which runs the two halves' chains in
@@ -42,9 +45,9 @@ pub struct SplitTwisted {
     coupling: [[f64; 2 * HALF_BANDWIDTH]; MAX_SEPARATOR],
     /// `Sigma`, factorised.
     schur: ProfileCholesky,
-    /// `g[k][i]`: column `k` of `G_L` (rows `0..c`) and `G_R` (rows `c+w..n`) in row order,
-    /// zero in the separator rows; `w` columns.
-    g: Vec<Vec<f64>>,
+    /// `h[t][i]`: column `t` of `H_L` (rows `0..c`) and `H_R` (rows `c+w..n`) in row order,
+    /// zero in the separator's rows.
+    h: [Vec<f64>; HALF_BANDWIDTH],
 }
 
 /// The rows `first..first + order` of the band `a`, as a band of its own.
@@ -99,25 +102,34 @@ impl SplitTwisted {
                 row[HALF_BANDWIDTH + t] = a.get(c + k, c + width + t);
             }
         }
-        // G = A_half^-1 A_half,S, column by column
-        let mut g = vec![vec![0.0; n]; width];
-        for (k, gk) in g.iter_mut().enumerate() {
-            let mut col_l: Vec<f64> = (0..half).map(|i| a.get(i, c + k)).collect();
+        // H = A_half^-1 E_half, column by column
+        let mut h: [Vec<f64>; HALF_BANDWIDTH] = std::array::from_fn(|_| vec![0.0; n]);
+        for (t, ht) in h.iter_mut().enumerate() {
+            let mut col_l = vec![0.0; half];
+            col_l[half - HALF_BANDWIDTH + t] = 1.0;
             left.solve_in_place(&mut col_l);
-            gk[..half].copy_from_slice(&col_l);
-            let mut col_r: Vec<f64> = (0..half).map(|i| a.get(c + width + i, c + k)).collect();
+            ht[..half].copy_from_slice(&col_l);
+            let mut col_r = vec![0.0; half];
+            col_r[t] = 1.0;
             right.solve_in_place(&mut col_r);
-            gk[c + width..].copy_from_slice(&col_r);
+            ht[c + width..].copy_from_slice(&col_r);
         }
+        // G_half(i, l) = sum_t H_half(i, t) C_half(t, l), at the rows next to the separator
+        let g = |i: usize, l: usize| -> f64 {
+            let side = if i < c { 0 } else { HALF_BANDWIDTH };
+            (0..HALF_BANDWIDTH)
+                .map(|t| h[t][i] * coupling[l][side + t])
+                .sum()
+        };
         // Sigma = A_SS - A_SL G_L - A_SR G_R (A_S,half reaches three rows into each half)
         let mut sigma = SymmetricProfile::zeros(vec![0; width]);
-        #[allow(clippy::needless_range_loop)] // k and l index the coupling, G and Sigma alike
+        #[allow(clippy::needless_range_loop)] // k indexes the coupling and Sigma alike
         for k in 0..width {
             for l in 0..=k {
                 let mut s = a.get(c + k, c + l);
                 for t in 0..HALF_BANDWIDTH {
-                    s -= coupling[k][t] * g[l][c - HALF_BANDWIDTH + t];
-                    s -= coupling[k][HALF_BANDWIDTH + t] * g[l][c + width + t];
+                    s -= coupling[k][t] * g(c - HALF_BANDWIDTH + t, l);
+                    s -= coupling[k][HALF_BANDWIDTH + t] * g(c + width + t, l);
                 }
                 sigma.add(k, l, s);
             }
@@ -131,7 +143,7 @@ impl SplitTwisted {
             right,
             coupling,
             schur,
-            g,
+            h,
         }))
     }
 
@@ -155,9 +167,24 @@ impl SplitTwisted {
         [&self.left, &self.right]
     }
 
-    /// Columns of `G`, each in row order over all `n` rows (zero in the separator).
-    pub fn g(&self) -> &[Vec<f64>] {
-        &self.g
+    /// The columns of `H_L` and `H_R`, each in row order over all `n` rows (zero in the
+    /// separator's).
+    pub fn h(&self) -> &[Vec<f64>; HALF_BANDWIDTH] {
+        &self.h
+    }
+
+    /// Step 3's coefficients `C_L x_S` (for the left half's rows) and `C_R x_S` (the right
+    /// half's).
+    pub fn corrections(&self, xs: &[f64; MAX_SEPARATOR]) -> [[f64; HALF_BANDWIDTH]; 2] {
+        std::array::from_fn(|side| {
+            std::array::from_fn(|t| {
+                let mut d = 0.0;
+                for (k, x) in xs.iter().enumerate().take(self.width) {
+                    d += self.coupling[k][side * HALF_BANDWIDTH + t] * x;
+                }
+                d
+            })
+        })
     }
 
     /// Step 2: `x_S` from the separator's right-hand side `r_S` and the halves' solutions
@@ -186,22 +213,27 @@ impl SplitTwisted {
         self.right.solve_in_place(&mut x[c + w..]);
         let xs = self.separator(&r_s, x);
         x[c..c + w].copy_from_slice(&xs[..w]);
-        // every row: G is zero in the separator's (the kernel's loop has no exception)
+        let [dl, dr] = self.corrections(&xs);
         for (i, xi) in x.iter_mut().enumerate() {
-            *xi = back_substitute(*xi, &self.g, i, &xs);
+            if i < c {
+                *xi = back_substitute(*xi, &self.h, i, &dl);
+            } else if i >= c + w {
+                *xi = back_substitute(*xi, &self.h, i, &dr);
+            }
         }
     }
 }
 
-/// Step 3 for row `i`: `z_i - sum_k G(i, k) x_S,k`, the terms in `k` order (the stepping
-/// kernel's expression; `G` is zero in the separator's rows, which it leaves as they are).
+/// Step 3 for row `i` of a half: `z_i - ((H(i,0) d_0 + H(i,1) d_1) + H(i,2) d_2)` with `d`
+/// that half's [`SplitTwisted::corrections`] (the stepping kernel's expression).
 #[inline(always)]
-pub fn back_substitute(z: f64, g: &[Vec<f64>], i: usize, xs: &[f64; MAX_SEPARATOR]) -> f64 {
-    let mut s = g[0][i] * xs[0];
-    for (k, gk) in g.iter().enumerate().skip(1) {
-        s += gk[i] * xs[k];
-    }
-    z - s
+pub fn back_substitute(
+    z: f64,
+    h: &[Vec<f64>; HALF_BANDWIDTH],
+    i: usize,
+    d: &[f64; HALF_BANDWIDTH],
+) -> f64 {
+    z - (h[0][i] * d[0] + h[1][i] * d[1] + h[2][i] * d[2])
 }
 
 #[cfg(test)]

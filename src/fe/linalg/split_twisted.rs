@@ -21,7 +21,7 @@
 
 use super::banded::HALF_BANDWIDTH;
 use super::error::FactorError;
-use super::profile::{ProfileCholesky, SymmetricProfile};
+use super::profile::SymmetricProfile;
 use super::twisted::{TwistedLdl, TWISTED_MIN_ORDER};
 
 /// Most separator rows (three, or four to make the halves equal).
@@ -43,8 +43,8 @@ pub struct SplitTwisted {
     /// `coupling[k][t]`: `A(c + k, c - 3 + t)` for `t < 3` (the left half's last rows), then
     /// `A(c + k, c + w + t - 3)` for `t = 3..6` (the right half's first rows).
     coupling: [[f64; 2 * HALF_BANDWIDTH]; MAX_SEPARATOR],
-    /// `Sigma`, factorised.
-    schur: ProfileCholesky,
+    /// `Sigma = L L^T`: `schur[k][l] = L(k, l)`, `l <= k` (a `w x w` solve in registers).
+    schur: [[f64; MAX_SEPARATOR]; MAX_SEPARATOR],
     /// `h[t][i]`: column `t` of `H_L` (rows `0..c`) and `H_R` (rows `c+w..n`) in row order,
     /// zero in the separator's rows.
     h: [Vec<f64>; HALF_BANDWIDTH],
@@ -134,7 +134,16 @@ impl SplitTwisted {
                 sigma.add(k, l, s);
             }
         }
-        let schur = sigma.cholesky(name).map_err(|e| offset(e, c))?;
+        let chol = sigma.cholesky(name).map_err(|e| offset(e, c))?;
+        let schur = std::array::from_fn(|k| {
+            std::array::from_fn(|l| {
+                if k < width && l <= k {
+                    chol.factor_entry(k, l)
+                } else {
+                    0.0
+                }
+            })
+        });
         Ok(Some(Self {
             n,
             half,
@@ -200,7 +209,20 @@ impl SplitTwisted {
             }
             x[k] = t;
         }
-        self.schur.solve_in_place(&mut x[..w]);
+        // Sigma x = t: L y = t, then L^T x = y
+        let l = &self.schur;
+        for k in 0..w {
+            for j in 0..k {
+                x[k] -= l[k][j] * x[j];
+            }
+            x[k] /= l[k][k];
+        }
+        for k in (0..w).rev() {
+            for j in k + 1..w {
+                x[k] -= l[j][k] * x[j];
+            }
+            x[k] /= l[k][k];
+        }
         x
     }
 

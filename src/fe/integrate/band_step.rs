@@ -846,18 +846,23 @@ fn independent_avx512(
             return (_mm512_setzero_pd(), _mm512_setzero_pd());
         }
         let rows = (n - lo).min(BLOCK);
-        let mask: __mmask8 = if rows == BLOCK {
-            0xff
-        } else {
-            (1u8 << rows) - 1
-        };
-        // SAFETY: the mask covers rows lo..lo + rows, below n in every slice.
+        // SAFETY: rows lo..lo + rows lie below n in every slice (a whole block read plainly,
+        // the last one through a mask).
         let (ui, vi, ai) = unsafe {
-            (
-                _mm512_maskz_loadu_pd(mask, u.as_ptr().add(lo)),
-                _mm512_maskz_loadu_pd(mask, v.as_ptr().add(lo)),
-                _mm512_maskz_loadu_pd(mask, a.as_ptr().add(lo)),
-            )
+            if rows == BLOCK {
+                (
+                    _mm512_loadu_pd(u.as_ptr().add(lo)),
+                    _mm512_loadu_pd(v.as_ptr().add(lo)),
+                    _mm512_loadu_pd(a.as_ptr().add(lo)),
+                )
+            } else {
+                let mask: __mmask8 = (1u8 << rows) - 1;
+                (
+                    _mm512_maskz_loadu_pd(mask, u.as_ptr().add(lo)),
+                    _mm512_maskz_loadu_pd(mask, v.as_ptr().add(lo)),
+                    _mm512_maskz_loadu_pd(mask, a.as_ptr().add(lo)),
+                )
+            }
         };
         (
             _mm512_add_pd(

@@ -43,7 +43,8 @@ pub struct SplitTwisted {
     /// `coupling[k][t]`: `A(c + k, c - 3 + t)` for `t < 3` (the left half's last rows), then
     /// `A(c + k, c + w + t - 3)` for `t = 3..6` (the right half's first rows).
     coupling: [[f64; 2 * HALF_BANDWIDTH]; MAX_SEPARATOR],
-    /// `Sigma = L L^T`: `schur[k][l] = L(k, l)`, `l <= k` (a `w x w` solve in registers).
+    /// `Sigma = L L^T`: `schur[k][l] = L(k, l)` for `l < k`, `1 / L(k, k)` on the diagonal
+    /// (a `w x w` solve in registers, without divisions).
     schur: [[f64; MAX_SEPARATOR]; MAX_SEPARATOR],
     /// `h[t][i]`: column `t` of `H_L` (rows `0..c`) and `H_R` (rows `c+w..n`) in row order,
     /// zero in the separator's rows.
@@ -137,8 +138,10 @@ impl SplitTwisted {
         let chol = sigma.cholesky(name).map_err(|e| offset(e, c))?;
         let schur = std::array::from_fn(|k| {
             std::array::from_fn(|l| {
-                if k < width && l <= k {
+                if k < width && l < k {
                     chol.factor_entry(k, l)
+                } else if k < width && l == k {
+                    1.0 / chol.factor_entry(k, k)
                 } else {
                     0.0
                 }
@@ -215,13 +218,13 @@ impl SplitTwisted {
             for j in 0..k {
                 x[k] -= l[k][j] * x[j];
             }
-            x[k] /= l[k][k];
+            x[k] *= l[k][k];
         }
         for k in (0..w).rev() {
             for j in k + 1..w {
                 x[k] -= l[j][k] * x[j];
             }
-            x[k] /= l[k][k];
+            x[k] *= l[k][k];
         }
         x
     }

@@ -35,6 +35,7 @@ type Row = [f64; HALF_BANDWIDTH + 1];
 
 /// The instruction set the vectorisable passes are compiled for, detected once.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))] // the x86 levels
 pub enum SimdLevel {
     /// x86-64 with AVX-512F.
     Avx512,

@@ -454,18 +454,7 @@ mod tests {
     use super::super::band_step::SimdLevel;
     use super::*;
 
-    fn band(n: usize, seed: f64) -> SymmetricProfile {
-        let mut a = SymmetricProfile::zeros((0..n).map(|i| i.saturating_sub(3)).collect());
-        for i in 0..n {
-            a.add(i, i, 6.0 + (i as f64 * seed).cos());
-            for k in 1..=3 {
-                if i >= k {
-                    a.add(i, i - k, 0.4 * (i as f64 * 0.37 * seed + k as f64).sin());
-                }
-            }
-        }
-        a
-    }
+    use crate::fe::linalg::test_band as band;
 
     /// A band whose rows repeat with period 2 (a uniform mesh's, but for its last rows).
     fn periodic_band(n: usize, seed: f64) -> SymmetricProfile {

@@ -21,3 +21,19 @@ pub use error::FactorError;
 pub use profile::{ProfileCholesky, SymmetricProfile};
 pub use split_twisted::{SplitTwisted, MAX_SEPARATOR, SPLIT_MIN_ORDER};
 pub use twisted::{TwistedLdl, TWISTED_MIN_ORDER};
+
+/// A diagonally dominant band of half-bandwidth 3 whose entries vary along it (`seed` sets
+/// how): the test matrix of the band solvers and the stepping kernels.
+#[cfg(test)]
+pub(crate) fn test_band(n: usize, seed: f64) -> SymmetricProfile {
+    let mut a = SymmetricProfile::banded(n, banded::HALF_BANDWIDTH);
+    for i in 0..n {
+        a.add(i, i, 6.0 + (i as f64 * seed).cos());
+        for k in 1..=banded::HALF_BANDWIDTH {
+            if i >= k {
+                a.add(i, i - k, 0.4 * (i as f64 * 0.37 * seed + k as f64).sin());
+            }
+        }
+    }
+    a
+}

@@ -265,18 +265,7 @@ pub fn back_substitute(
 mod tests {
     use super::*;
 
-    fn band(n: usize, seed: f64) -> SymmetricProfile {
-        let mut a = SymmetricProfile::banded(n, HALF_BANDWIDTH);
-        for i in 0..n {
-            a.add(i, i, 6.0 + (i as f64 * seed).cos());
-            for k in 1..=HALF_BANDWIDTH {
-                if i >= k {
-                    a.add(i, i - k, 0.4 * (i as f64 * 0.37 * seed + k as f64).sin());
-                }
-            }
-        }
-        a
-    }
+    use crate::fe::linalg::test_band as band;
 
     /// The split solve against the profile Cholesky's: the same `A^-1 b` by another
     /// elimination order, so equal to rounding. Bound 1e-13 of the largest entry, as for the

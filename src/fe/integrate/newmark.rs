@@ -15,10 +15,12 @@
 //! Solving for `a_{n+1}` gives the effective matrix `S = M + (1 + alpha) gamma dt C +
 //! (1 + alpha) beta dt^2 K`, constant for a fixed step: it is factorised once in
 //! [`NewmarkStepper::new`]; [`NewmarkStepper::step`] does two matrix-vector products and one
-//! factored solve, with no allocation. When the matrices are a band of half-bandwidth 3 with
-//! a few dense trailing rows (the one-way and the coupled boom with Rayleigh damping), the
-//! step runs on [`crate::fe::linalg::banded`]'s contiguous kernels (`L D L^T`, fused `C v + K u`);
-//! otherwise (modal damping: a dense `C`) on the profile Cholesky.
+//! factored solve, with no allocation. When the matrices are a band of half-bandwidth 3
+//! without border rows (the one-way boom with Rayleigh damping, at least
+//! [`crate::fe::linalg::SPLIT_MIN_ORDER`] DOFs), the step is [`super::band_step`]'s (SIMD
+//! passes, `S` split into two twisted halves); with a few dense trailing rows (the coupled
+//! boom) or fewer DOFs, [`crate::fe::linalg::banded`]'s contiguous kernels (`L D L^T`, fused
+//! `C v + K u`); otherwise (modal damping: a dense `C`) the profile Cholesky.
 
 use serde::Serialize;
 

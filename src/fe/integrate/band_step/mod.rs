@@ -67,8 +67,8 @@ const PLANES: usize = 2 * TERMS;
 /// A block of rows' coefficients, plane-major (`block[p][lane]`).
 type CoefficientBlock = [[f64; BLOCK]; PLANES];
 
-/// The band step: the matrices by blocks of rows, the twisted factor of `S` and the work
-/// vectors (allocated once).
+/// The band step: the matrices by blocks of rows, the split twisted factor of `S` and the
+/// work vectors (allocated once).
 #[derive(Debug, Clone)]
 pub struct BandStep {
     n: usize,
@@ -124,8 +124,8 @@ fn same_bits(a: &CoefficientBlock, b: &CoefficientBlock) -> bool {
 }
 
 impl BandStep {
-    /// For `C`, `K` on a band of `n` rows without border rows, the load `b` and the twisted
-    /// factor of `S`; `None` if the shapes disagree.
+    /// For `C`, `K` on a band of `n` rows without border rows, the load `b` and the split
+    /// twisted factor of `S`; `None` if the shapes disagree.
     pub fn new(
         damping: &BandedBordered,
         stiffness: &BandedBordered,

@@ -117,7 +117,7 @@ fn backward_head(
     (tx, bx)
 }
 
-/// Passes 3 and 4: `S z = r` by the split factor's two twisted halves, their four chains side
+/// Pass 3: `S z = r` by the split factor's two twisted halves, their four chains side
 /// by side in one [`Quad`], with the operations of [`TwistedLdl::solve_in_place`] in its
 /// order, then the separator (`SplitTwisted::separator`); `accel` gets `z` in rows (the
 /// separator's rows `x_S`), and the correction `- H (C x_S)` is left to the corrector. `work`
@@ -136,6 +136,8 @@ pub(super) fn solve<Q: Quad>(
     let nh = c;
     let h = HALF_BANDWIDTH;
     let m = tl.top_rows();
+    // the halves have one order, so one twisted shape: the lanes run in step
+    assert!(tr.order() == nh && tr.top_rows() == m && tl.order() == nh);
     let off = c + w;
     let qr = &quads.rows[..m + h];
     let (rhs, an) = (&rhs[..n], &mut accel[..n]);

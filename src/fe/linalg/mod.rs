@@ -37,3 +37,23 @@ pub(crate) fn test_band(n: usize, seed: f64) -> SymmetricProfile {
     }
     a
 }
+
+/// Asserts that `solve` (in place) gives [`test_band`]`(n, 0.7)`'s `A^-1 b` as the profile
+/// Cholesky does, to `bound` of the largest entry (`b` a fixed smooth vector; tests of the
+/// band solvers, which differ from the Cholesky by their elimination order only).
+#[cfg(test)]
+pub(crate) fn assert_solves_like_cholesky(n: usize, bound: f64, solve: impl Fn(&mut [f64])) {
+    let a = test_band(n, 0.7);
+    let b: Vec<f64> = (0..n).map(|i| (i as f64 * 0.9).sin() - 0.3).collect();
+    let mut x = b.clone();
+    solve(&mut x);
+    let mut y = b;
+    a.cholesky("A").unwrap().solve_in_place(&mut y);
+    let scale = y.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+    for (i, (p, q)) in x.iter().zip(&y).enumerate() {
+        assert!(
+            (p - q).abs() <= bound * scale,
+            "n = {n}, row {i}: {p} vs {q}"
+        );
+    }
+}

@@ -265,7 +265,7 @@ pub fn back_substitute(
 mod tests {
     use super::*;
 
-    use crate::fe::linalg::test_band as band;
+    use crate::fe::linalg::{assert_solves_like_cholesky, test_band as band};
 
     /// The split solve against the profile Cholesky's: the same `A^-1 b` by another
     /// elimination order, so equal to rounding. Bound 1e-13 of the largest entry, as for the
@@ -274,21 +274,9 @@ mod tests {
     fn the_split_solve_is_the_cholesky_solve() {
         const BOUND: f64 = 1e-13;
         for n in [27usize, 28, 29, 30, 61, 800, 801] {
-            let a = band(n, 0.7);
-            let t = SplitTwisted::new(&a, "A").unwrap().unwrap();
+            let t = SplitTwisted::new(&band(n, 0.7), "A").unwrap().unwrap();
             assert_eq!(2 * t.half() + t.width(), n);
-            let b: Vec<f64> = (0..n).map(|i| (i as f64 * 0.9).sin() - 0.3).collect();
-            let mut x = b.clone();
-            t.solve_in_place(&mut x);
-            let mut y = b;
-            a.cholesky("A").unwrap().solve_in_place(&mut y);
-            let scale = y.iter().fold(0.0f64, |s, v| s.max(v.abs()));
-            for (i, (p, q)) in x.iter().zip(&y).enumerate() {
-                assert!(
-                    (p - q).abs() <= BOUND * scale,
-                    "n = {n}, row {i}: {p} vs {q}"
-                );
-            }
+            assert_solves_like_cholesky(n, BOUND, |x| t.solve_in_place(x));
         }
     }
 

@@ -63,6 +63,12 @@ pub(super) trait Lanes: Copy {
     fn mul(self, other: Self) -> Self;
 }
 
+/// `f` lane by lane: the portable lanes' and quads' operations.
+#[inline(always)]
+fn lanewise<const N: usize>(a: [f64; N], b: [f64; N], f: impl Fn(f64, f64) -> f64) -> [f64; N] {
+    std::array::from_fn(|l| f(a[l], b[l]))
+}
+
 /// The portable lanes.
 impl Lanes for [f64; BLOCK] {
     #[inline(always)]
@@ -81,15 +87,15 @@ impl Lanes for [f64; BLOCK] {
     }
     #[inline(always)]
     fn add(self, o: Self) -> Self {
-        std::array::from_fn(|l| self[l] + o[l])
+        lanewise(self, o, |x, y| x + y)
     }
     #[inline(always)]
     fn sub(self, o: Self) -> Self {
-        std::array::from_fn(|l| self[l] - o[l])
+        lanewise(self, o, |x, y| x - y)
     }
     #[inline(always)]
     fn mul(self, o: Self) -> Self {
-        std::array::from_fn(|l| self[l] * o[l])
+        lanewise(self, o, |x, y| x * y)
     }
 }
 
@@ -194,11 +200,11 @@ impl Quad for [f64; 4] {
     }
     #[inline(always)]
     fn sub(self, o: Self) -> Self {
-        std::array::from_fn(|l| self[l] - o[l])
+        lanewise(self, o, |x, y| x - y)
     }
     #[inline(always)]
     fn mul(self, o: Self) -> Self {
-        std::array::from_fn(|l| self[l] * o[l])
+        lanewise(self, o, |x, y| x * y)
     }
 }
 

@@ -84,18 +84,12 @@ impl LinearSystem {
         }
     }
 
-    /// Outputs `C x + d u`.
+    /// Outputs `C x + d u` (one gemv and one axpy into the one vector returned).
     pub fn output(&self, x: &DVector<f64>, u: f64) -> DVector<f64> {
         let mut y = DVector::zeros(self.outputs());
-        self.output_into(x, u, &mut y);
-        y
-    }
-
-    /// Outputs `C x + d u` into `y` (no allocation; the same operations as
-    /// [`LinearSystem::output`]).
-    pub fn output_into(&self, x: &DVector<f64>, u: f64, y: &mut DVector<f64>) {
         y.gemv(1.0, &self.c, x, 0.0);
         y.axpy(u, &self.d, 1.0);
+        y
     }
 
     /// Outputs at `t = k dt`, k = 0..=steps, for a rectangular pulse `amplitude` on `[0, t0)`,

@@ -1,8 +1,6 @@
 //! Pass 4 of the band step: the split solve's correction `a+ = z - H (C x_S)` and the
 //! Newmark corrector.
 
-#[cfg(target_arch = "x86_64")]
-use super::lanes::x86;
 use super::lanes::Lanes;
 use super::BLOCK;
 use crate::fe::linalg::banded::HALF_BANDWIDTH;
@@ -70,30 +68,4 @@ pub(super) unsafe fn correct<V: Lanes>(
             correct_row(i, back_substitute(zi, h, i, &d), u, v, a);
         }
     }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-pub(super) fn correct_avx512(
-    z: &[f64],
-    split: &SplitTwisted,
-    xs: &[f64; MAX_SEPARATOR],
-    state: (&mut [f64], &mut [f64], &mut [f64]),
-    c: [f64; 5],
-) {
-    // SAFETY: compiled for, and called only on, AVX-512F.
-    unsafe { correct::<x86::Avx512>(z, split, xs, state, c) }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-pub(super) fn correct_avx2(
-    z: &[f64],
-    split: &SplitTwisted,
-    xs: &[f64; MAX_SEPARATOR],
-    state: (&mut [f64], &mut [f64], &mut [f64]),
-    c: [f64; 5],
-) {
-    // SAFETY: compiled for, and called only on, AVX2.
-    unsafe { correct::<x86::Avx2>(z, split, xs, state, c) }
 }

@@ -36,13 +36,12 @@ mod solve;
 
 use correct::correct;
 #[cfg(target_arch = "x86_64")]
-use correct::{correct_avx2, correct_avx512};
+use lanes::x86;
 pub use lanes::SimdLevel;
+use lanes::{Lanes, Quad};
 use products::independent;
 #[cfg(target_arch = "x86_64")]
-use products::{independent_avx2, independent_avx512};
-#[cfg(target_arch = "x86_64")]
-use solve::solve_avx2;
+use products::independent_avx512;
 use solve::{solve, QuadFactor};
 
 const PAD: usize = HALF_BANDWIDTH;
@@ -217,42 +216,76 @@ impl BandStep {
         let n = self.n;
         let (u, v, a) = state;
         assert!(u.len() == n && v.len() == n && a.len() == n);
+        let coefficients = (load_scale, predictor, corrector);
         match self.level {
             #[cfg(target_arch = "x86_64")]
             // SAFETY: the level was detected on this processor (`detect`, `with_level`).
-            SimdLevel::Avx512 => unsafe {
-                independent_avx512(self, load_scale, (&*u, &*v, &*a), predictor)
-            },
+            SimdLevel::Avx512 => unsafe { step_avx512(self, (u, v, a), coefficients) },
             #[cfg(target_arch = "x86_64")]
             // SAFETY: as above.
-            SimdLevel::Avx2 => unsafe {
-                independent_avx2(self, load_scale, (&*u, &*v, &*a), predictor)
-            },
-            // SAFETY: the portable lanes run everywhere.
-            _ => unsafe {
-                independent::<[f64; BLOCK]>(self, load_scale, (&*u, &*v, &*a), predictor)
-            },
+            SimdLevel::Avx2 => unsafe { step_avx2(self, (u, v, a), coefficients) },
+            _ => step_portable(self, (u, v, a), coefficients),
         }
-        let (split, quads, rhs) = (&self.split, &self.quads, &self.rhs[..n]);
-        let (work, z) = (&mut self.work, &mut self.accel);
-        let xs = match self.level {
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: as above (AVX-512F includes AVX2).
-            SimdLevel::Avx512 | SimdLevel::Avx2 => unsafe {
-                solve_avx2(split, quads, rhs, work, z)
-            },
-            _ => solve::<[f64; 4]>(split, quads, rhs, work, z),
-        };
-        let z = &self.accel[..];
-        match self.level {
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: as above.
-            SimdLevel::Avx512 => unsafe { correct_avx512(z, split, &xs, (u, v, a), corrector) },
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: as above.
-            SimdLevel::Avx2 => unsafe { correct_avx2(z, split, &xs, (u, v, a), corrector) },
-            // SAFETY: as above.
-            _ => unsafe { correct::<[f64; BLOCK]>(z, split, &xs, (u, v, a), corrector) },
-        }
+    }
+}
+
+/// A step's `(load_scale, predictor, corrector)`.
+type StepCoefficients = (f64, [f64; 3], [f64; 5]);
+
+/// Passes 3 and 4 (the split solve, then the correction and the corrector), for `V` lanes and
+/// `Q` quads.
+///
+/// # Safety
+/// The processor must run `V`'s and `Q`'s instructions.
+#[inline(always)]
+unsafe fn solve_and_correct<V: Lanes, Q: Quad>(
+    s: &mut BandStep,
+    state: (&mut [f64], &mut [f64], &mut [f64]),
+    corrector: [f64; 5],
+) {
+    let n = s.n;
+    let xs = solve::<Q>(&s.split, &s.quads, &s.rhs[..n], &mut s.work, &mut s.accel);
+    // SAFETY: the caller's contract.
+    unsafe { correct::<V>(&s.accel, &s.split, &xs, state, corrector) }
+}
+
+/// Every pass compiled for AVX-512F (which includes AVX2, the quads' instructions).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn step_avx512(
+    s: &mut BandStep,
+    (u, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+    (load_scale, predictor, corrector): StepCoefficients,
+) {
+    independent_avx512(s, load_scale, (&*u, &*v, &*a), predictor);
+    // SAFETY: compiled for, and called only on, AVX-512F.
+    unsafe { solve_and_correct::<x86::Avx512, std::arch::x86_64::__m256d>(s, (u, v, a), corrector) }
+}
+
+/// Every pass compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn step_avx2(
+    s: &mut BandStep,
+    (u, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+    (load_scale, predictor, corrector): StepCoefficients,
+) {
+    // SAFETY: compiled for, and called only on, AVX2.
+    unsafe {
+        independent::<x86::Avx2>(s, load_scale, (&*u, &*v, &*a), predictor);
+        solve_and_correct::<x86::Avx2, std::arch::x86_64::__m256d>(s, (u, v, a), corrector)
+    }
+}
+
+/// Every pass in the portable lanes and quads.
+fn step_portable(
+    s: &mut BandStep,
+    (u, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+    (load_scale, predictor, corrector): StepCoefficients,
+) {
+    // SAFETY: the portable lanes and quads run everywhere.
+    unsafe {
+        independent::<[f64; BLOCK]>(s, load_scale, (&*u, &*v, &*a), predictor);
+        solve_and_correct::<[f64; BLOCK], [f64; 4]>(s, (u, v, a), corrector)
     }
 }

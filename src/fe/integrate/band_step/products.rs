@@ -1,8 +1,6 @@
 //! Passes 1 and 2 of the band step: predict `u~`, `v~`, then `r = c b - C v~ - K u~` block
 //! by block (see the module doc of [`super`]).
 
-#[cfg(target_arch = "x86_64")]
-use super::lanes::x86;
 use super::lanes::Lanes;
 use super::{BandStep, BLOCK, PAD, PLANES, TERMS, TERM_OFFSETS};
 
@@ -208,16 +206,4 @@ pub(super) fn independent_avx512(
         }
         (up_prev, vp_prev, up_cur, vp_cur) = (up_cur, vp_cur, up_next, vp_next);
     }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-pub(super) fn independent_avx2(
-    s: &mut BandStep,
-    load_scale: f64,
-    state: (&[f64], &[f64], &[f64]),
-    predictor: [f64; 3],
-) {
-    // SAFETY: compiled for, and called only on, AVX2.
-    unsafe { independent::<x86::Avx2>(s, load_scale, state, predictor) }
 }

@@ -185,15 +185,3 @@ pub(super) fn solve<Q: Quad>(
     an[c..c + w].copy_from_slice(&xs[..w]);
     xs
 }
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-pub(super) fn solve_avx2(
-    split: &SplitTwisted,
-    quads: &QuadFactor,
-    rhs: &[f64],
-    work: &mut [[f64; 4]],
-    accel: &mut [f64],
-) -> [f64; MAX_SEPARATOR] {
-    solve::<std::arch::x86_64::__m256d>(split, quads, rhs, work, accel)
-}

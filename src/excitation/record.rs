@@ -421,6 +421,34 @@ mod tests {
         assert_eq!(r.value(-1.0), 0.0);
     }
 
+    /// The cursor's samples are the bisection's, bit for bit, at non-decreasing times (with
+    /// repeats and the jump's own time) and after a step back (the fallback).
+    #[test]
+    fn the_cursor_samples_as_the_bisection_does() {
+        let r = PiecewiseLinear::new(
+            vec![0.0, 0.3, 1.0, 1.0, 2.0, 2.5],
+            vec![0.0, -1.0, 2.0, 5.0, 5.0, 0.5],
+        )
+        .unwrap();
+        let mut c = r.cursor();
+        for t in [
+            -1.0, 0.0, 0.1, 0.3, 0.3, 0.7, 1.0, 1.0, 1.5, 2.0, 2.2, 3.0, 0.2, 1.0, 4.0,
+        ] {
+            assert_eq!(
+                c.value_right(t).to_bits(),
+                r.value_right(t).to_bits(),
+                "t = {t}"
+            );
+            assert_eq!(
+                c.value_left(t).to_bits(),
+                r.value_left(t).to_bits(),
+                "t = {t}"
+            );
+            let k = c.partition_point(|x| x < t);
+            assert_eq!(k, r.times().partition_point(|&x| x < t), "t = {t}");
+        }
+    }
+
     #[test]
     fn rejects_decreasing_time() {
         let e = PiecewiseLinear::new(vec![0.0, 1.0, 0.5], vec![0.0; 3]).unwrap_err();

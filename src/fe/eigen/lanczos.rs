@@ -19,7 +19,8 @@
 //! strain energy, which the Rayleigh quotient refinement reads, stays small).
 //!
 //! Cost: one `K^-1` solve and one `M` product per step, `O(m n)` for the reorthogonalisation,
-//! `O(m^3)` for the small eigenproblems; memory `2 m n` (the vectors `q_i` and `M q_i`),
+//! `O(m^2)` for each convergence test of the small eigenproblem (`O(m^3)` once, for the
+//! Ritz vectors); memory `2 m n` (the vectors `q_i` and `M q_i`),
 //! with `m` about `count + 20` for the cantilever, whose `mu_i` fall like `(2 i - 1)^-4`.
 
 use super::dense::ModalBasis;
@@ -36,8 +37,9 @@ pub const LANCZOS_RESIDUAL_TOLERANCE: f64 = 1e-11;
 pub const LANCZOS_EXTRA_STEPS: usize = 100;
 
 /// How often (in steps, at least) the small eigenproblem is solved to test convergence;
-/// the interval grows with the Krylov dimension `m` as `m / 8`, keeping the checks' `O(m^3)`
-/// below the reorthogonalisation's `O(m^2 n)`.
+/// the interval grows with the Krylov dimension `m` as `m / 8`, keeping the checks' `O(m^2)`
+/// each (eigenvalues and the vectors' last components) below the reorthogonalisation's
+/// `O(m n)` per step.
 const CONVERGENCE_CHECK_INTERVAL: usize = 4;
 
 /// `a . b` in eight interleaved partial sums (then summed pairwise): the dot products of

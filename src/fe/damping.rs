@@ -110,7 +110,7 @@ impl Default for DampingModel {
 }
 
 impl DampingModel {
-    /// The highest mode the damping reads: the Rayleigh fit's second mode, or 0 (modal
+    /// The highest mode the damping reads: the higher of the Rayleigh fit's two, or 0 (modal
     /// damping reads every mode, which its boom solves densely).
     pub fn highest_fitting_mode(&self) -> usize {
         match *self {

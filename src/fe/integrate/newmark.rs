@@ -77,7 +77,7 @@ pub const DEFAULT_HHT_ALPHA: f64 = -0.1;
 #[derive(Debug, Clone)]
 #[allow(clippy::large_enum_variant)]
 enum Kernel {
-    /// Band without border rows: the twisted five-pass step of [`BandStep`].
+    /// Band without border rows: the split twisted four-pass step of [`BandStep`].
     Band { step: BandStep },
     /// Bordered band (contiguous, padded).
     Banded {
@@ -136,7 +136,7 @@ fn predict(u: &[f64], v: &[f64], a: &[f64], up: &mut [f64], vp: &mut [f64], c: [
 }
 
 /// The band kernels for `S` when `C`, `K` and `S` are bands of half-bandwidth 3 (with at
-/// most a few border rows): the twisted five-pass step without border rows, else the
+/// most a few border rows): the split twisted band step without border rows, else the
 /// bordered band's; `None` for any other shape.
 fn band_kernel(
     system: &LinearDynamics,
@@ -477,7 +477,7 @@ mod tests {
         a
     }
 
-    /// The five-pass band step, at every instruction set this processor runs, is the
+    /// The band step, at every instruction set this processor runs, is the
     /// unfused sequence (predict, pair product, split twisted solve, update): the same
     /// floating-point operations, so the same bits, with the coefficients from memory or,
     /// for the periodic blocks, from registers.

@@ -19,8 +19,9 @@
 //! L_(j+k,j) x_(j+k)`). `L` is stored once, row by row with `1 / D` alongside
 //! (`[L(i,i-3), L(i,i-2), L(i,i-1), 1/D_ii]`): the forward pass reads row `i`, the backward
 //! pass the rows `j+1..=j+3` it has just read. Each pass's critical path is one multiply-add
-//! per DOF: about 25 flops per DOF in all. [`band_row_product`] and the `padded_rows` views
-//! let a stepper fuse its products with these passes (`fe::integrate::newmark`).
+//! per DOF: about 25 flops per DOF in all. [`band_row_product`] fixes a row product's order
+//! of summation, which the one-way step's kernel (`fe::integrate::band_step`) repeats lane
+//! by lane from [`BandedBordered::padded_rows`].
 
 use super::error::FactorError;
 use super::profile::SymmetricProfile;
@@ -289,13 +290,6 @@ impl BandedLdl {
             border_inverse_d: inverse_d[band..].to_vec(),
             border,
         }))
-    }
-
-    /// The factor's band rows: `padded_rows()[i] = [L(i, i - 3), L(i, i - 2), L(i, i - 1),
-    /// 1 / D_ii]`, then three zero rows (for fused kernels).
-    #[inline]
-    pub fn padded_rows(&self) -> &[[f64; HALF_BANDWIDTH + 1]] {
-        &self.rows
     }
 
     /// Number of border rows.

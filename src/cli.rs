@@ -1043,18 +1043,9 @@ impl DepositArgs {
         let source = match (&self.from, self.source) {
             (Some(dir), _) => MotionSource::DriveFolder(dir.clone()),
             (None, DepositSourceArg::Drive) => {
-                let spacing = boomdyn::multibody::NOZZLE_SPACING_M;
-                if self.nozzle_spacing != spacing {
-                    return Err(InputError::invalid(
-                        "command line",
-                        "--nozzle-spacing",
-                        self.nozzle_spacing,
-                        format!("the drive model's nozzles are {spacing} m apart"),
-                    )
-                    .into());
-                }
                 let model = boomdyn::model::load_model(self.sim.model.as_deref())?;
-                let (options, terrain) = self.sim.request()?;
+                // the drive lays its nozzles at the deposit's spacing
+                let (options, terrain) = self.sim.request(self.nozzle_spacing)?;
                 MotionSource::Drive(Box::new(DriveSource {
                     model,
                     options,
@@ -1221,7 +1212,7 @@ pub struct DriveSimArgs {
         allow_hyphen_values = true
     )]
     pub duration: f64,
-    /// rapier and boom steps per output step (rapier's integrator is first order in its
+    /// Chassis and boom steps per output step (both integrators are second order in their
     /// step).
     #[arg(long, value_name = "N", default_value_t = 1)]
     pub substeps: usize,
@@ -1233,6 +1224,15 @@ pub struct DriveArgs {
     /// The simulation.
     #[command(flatten)]
     pub sim: DriveSimArgs,
+    /// Nozzle spacing along the booms, m: nozzles.csv has one column per nozzle, at the
+    /// integer multiples of it across the spray width (0.5 m: 25 nozzles).
+    #[arg(
+        long,
+        value_name = "M",
+        default_value_t = boomdyn::multibody::DEFAULT_NOZZLE_SPACING_M,
+        allow_hyphen_values = true
+    )]
+    pub nozzle_spacing: f64,
     /// Folder for drive.csv, nozzles.csv and summary.json (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -1250,9 +1250,10 @@ impl std::ops::Deref for DriveArgs {
 }
 
 impl DriveSimArgs {
-    /// The validated drive options and terrain choice.
+    /// The validated drive options and terrain choice, the nozzles `nozzle_spacing_m` apart.
     pub fn request(
         &self,
+        nozzle_spacing_m: f64,
     ) -> Result<
         (
             boomdyn::multibody::DriveOptions,
@@ -1268,6 +1269,7 @@ impl DriveSimArgs {
         o.world.dt = self.dt;
         o.duration = self.duration;
         o.substeps = self.substeps;
+        o.nozzle_spacing_m = nozzle_spacing_m;
         o.world.contact = match self.contact {
             ContactArg::Point => ContactModel::Point,
             ContactArg::Envelope => ContactModel::Envelope,

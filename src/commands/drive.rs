@@ -9,7 +9,7 @@ pub fn execute(args: &DriveArgs) -> Result<(), Error> {
     use boomdyn::multibody;
     use std::io::IsTerminal;
     let model = boomdyn::model::load_model(args.model.as_deref())?;
-    let (options, terrain) = args.request()?;
+    let (options, terrain) = args.request(args.nozzle_spacing)?;
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = indicatif::ProgressBar::new(1);
         b.set_style(

@@ -66,13 +66,16 @@ pub fn load_motion_parts(
 pub fn run_deposit(request: &DepositRequest) -> Result<DepositOutcome, Error> {
     request.settings.validate()?;
     if let MotionSource::Drive(drive) = &request.source {
-        let spacing = crate::multibody::drive::NOZZLE_SPACING_M;
+        let spacing = drive.options.nozzle_spacing_m;
         if request.settings.nozzle_spacing_m != spacing {
             return Err(InputError::invalid(
                 crate::deposit::settings::SETTINGS_SOURCE,
                 "nozzle_spacing_m",
                 request.settings.nozzle_spacing_m,
-                format!("the drive model's nozzles are {spacing} m apart"),
+                format!(
+                    "the deposit's nozzle spacing must be the drive's, whose nozzles are \
+                     {spacing} m apart (its option `nozzle_spacing_m`)"
+                ),
             )
             .into());
         }

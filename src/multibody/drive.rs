@@ -14,8 +14,12 @@ use crate::model::Model;
 /// visibly at rest before the first contact.
 pub const BLOCK_LEADING_EDGE_M: f64 = 0.5;
 
-/// Nozzle spacing along the boom, m (the deposit contract).
-pub const NOZZLE_SPACING_M: f64 = 0.5;
+/// Nozzle spacing along the boom when none is given, m (the deposit's default).
+pub const DEFAULT_NOZZLE_SPACING_M: f64 = 0.5;
+
+/// Most nozzle displacements a drive keeps, `(steps + 1) x nozzles` (8 bytes each: 480 MB;
+/// the default 25 nozzles at the longest drive, [`MAX_DRIVE_STEPS`], fit).
+pub const MAX_NOZZLE_VALUES: usize = 60_000_000;
 
 /// Most steps a drive may take (each keeps one sample and one nozzle row in memory).
 pub const MAX_DRIVE_STEPS: usize = 2_000_000;
@@ -34,6 +38,9 @@ pub struct DriveOptions {
     pub duration: f64,
     /// rapier and boom steps per output step (`world.dt` is the output step).
     pub substeps: usize,
+    /// Nozzle spacing along the booms, m: nozzles at the integer multiples of it across the
+    /// spray width (the deposit contract).
+    pub nozzle_spacing_m: f64,
 }
 
 impl DriveOptions {
@@ -53,6 +60,7 @@ impl DriveOptions {
             },
             duration: 5.0,
             substeps: 1,
+            nozzle_spacing_m: DEFAULT_NOZZLE_SPACING_M,
         }
     }
 
@@ -67,6 +75,14 @@ impl DriveOptions {
                 "substeps",
                 self.substeps,
                 "must be >= 1",
+            ));
+        }
+        if !(self.nozzle_spacing_m.is_finite() && self.nozzle_spacing_m > 0.0) {
+            return Err(InputError::invalid(
+                src,
+                "nozzle_spacing",
+                self.nozzle_spacing_m,
+                "the nozzle spacing must be a finite number > 0 m",
             ));
         }
         if self.duration / self.world.dt > MAX_DRIVE_STEPS as f64 {
@@ -215,11 +231,31 @@ pub struct DriveResult {
     pub summary: DriveSummary,
 }
 
-/// Nozzle positions: integer multiples of the spacing with |y| <= root offset + length.
-pub fn nozzle_positions(layout: &Layout) -> Vec<f64> {
+/// Nozzle positions: integer multiples of `options.nozzle_spacing_m` within the reach, the
+/// root offset plus the boom length; refused when the drive's nozzle record,
+/// `(steps + 1) x nozzles`, would pass [`MAX_NOZZLE_VALUES`].
+pub fn nozzle_positions(layout: &Layout, options: &DriveOptions) -> Result<Vec<f64>, InputError> {
+    let spacing = options.nozzle_spacing_m;
     let reach = layout.booms.root_offset_m + layout.booms.length_m;
-    let n = (reach / NOZZLE_SPACING_M + 1e-9).floor() as i64;
-    (-n..=n).map(|k| k as f64 * NOZZLE_SPACING_M).collect()
+    let half = (reach / spacing + 1e-9).floor();
+    let steps = (options.duration / options.world.dt).round();
+    if (2.0 * half + 1.0) * (steps + 1.0) > MAX_NOZZLE_VALUES as f64 {
+        return Err(InputError::invalid(
+            crate::error::REQUEST,
+            "nozzle_spacing",
+            spacing,
+            format!(
+                "{} nozzles over {} steps would keep more than {MAX_NOZZLE_VALUES} nozzle \
+                 displacements ({} MB): use a wider spacing, a coarser parameter `dt` or a \
+                 shorter parameter `duration`",
+                2.0 * half + 1.0,
+                steps,
+                MAX_NOZZLE_VALUES * 8 / 1_000_000
+            ),
+        ));
+    }
+    let n = half as i64;
+    Ok((-n..=n).map(|k| k as f64 * spacing).collect())
 }
 
 /// Runs a drive of `model` over `road` (`terrain` names it in the summary).
@@ -249,7 +285,7 @@ pub fn run_layout(
     inner.dt = options.world.dt / options.substeps as f64;
     let mut world = DriveWorld::new(layout, road, &inner)?;
     let steps = (options.duration / options.world.dt).round() as usize;
-    let nozzle_y = nozzle_positions(layout);
+    let nozzle_y = nozzle_positions(layout, options)?;
     let mut samples = Vec::with_capacity(steps + 1);
     let mut nozzles = Vec::with_capacity(steps + 1);
     let sampler = AxisSampler::new(&world, &nozzle_y);
@@ -406,7 +442,7 @@ pub fn run_linear(
     }
     let steps = (options.duration / options.world.dt).round() as usize;
     let lin = super::linear::LinearModel::from_layout(layout)?;
-    let nozzle_y = nozzle_positions(layout);
+    let nozzle_y = nozzle_positions(layout, options)?;
     let (samples, nozzles) = lin.respond_with_axis(
         road,
         options.world.speed.m_per_s(),

@@ -197,7 +197,6 @@ fn simulation_flags_conflict_with_from_and_drive_flags_with_source_run() {
     refused(&["--dt", "-1"], dir.path());
     refused(&["--terrain", "file"], dir.path());
     refused(&["--iso-class", "Q", "--terrain", "iso8608"], dir.path());
-    refused(&["--nozzle-spacing", "0.25"], dir.path());
     // the 1-D source takes the shared options
     let run = json(&boomdyn(
         &[
@@ -259,5 +258,100 @@ fn drive_keeps_its_flags() {
         "--boom-modes",
     ] {
         assert!(text.contains(flag), "deposit --help lacks {flag}");
+    }
+}
+
+/// The drive's nozzle record as columns: header -> values (the CSV's own text).
+fn nozzle_columns(path: &Path) -> Vec<(String, Vec<String>)> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    let mut columns: Vec<(String, Vec<String>)> =
+        header.into_iter().map(|h| (h, Vec::new())).collect();
+    for line in lines {
+        for (column, cell) in columns.iter_mut().zip(line.split(',')) {
+            column.1.push(cell.to_string());
+        }
+    }
+    columns
+}
+
+/// `--nozzle-spacing` sets the drive's nozzles: `drive` writes one column per multiple of it
+/// across the spray width; the nozzles it shares with the default 0.5 m lattice carry the
+/// same heights, to the last digit (the boom's motion does not depend on where it is read);
+/// and the in-process deposit at that spacing equals `drive --out` + `deposit --from`.
+#[test]
+fn the_drive_lays_its_nozzles_at_the_requested_spacing() {
+    let dir = tempfile::tempdir().unwrap();
+    for (folder, spacing) in [("d50", "0.5"), ("d25", "0.25")] {
+        let mut drive = vec![
+            "drive",
+            "--out",
+            folder,
+            "--format",
+            "json",
+            "--nozzle-spacing",
+            spacing,
+        ];
+        drive.extend_from_slice(&DRIVE);
+        json(&boomdyn(&drive, dir.path()));
+    }
+    let coarse = nozzle_columns(&dir.path().join("d50/nozzles.csv"));
+    let fine = nozzle_columns(&dir.path().join("d25/nozzles.csv"));
+    // |y| <= 1.25 + 5 m: 25 nozzles at 0.5 m, 51 at 0.25 m (and the time column)
+    assert_eq!(coarse.len(), 1 + 25);
+    assert_eq!(fine.len(), 1 + 51);
+    for (name, values) in &coarse {
+        let twin = fine.iter().find(|(n, _)| n == name);
+        let (_, twin) = twin.unwrap_or_else(|| panic!("{name} missing at 0.25 m"));
+        assert_eq!(values, twin, "{name}");
+    }
+    let settings = [
+        "--grid",
+        "0.05",
+        "--format",
+        "json",
+        "--nozzle-spacing",
+        "0.25",
+    ];
+    let mut from = vec!["deposit", "--from", "d25"];
+    from.extend_from_slice(&settings);
+    let from = json(&boomdyn(&from, dir.path()));
+    let mut inproc = vec!["deposit"];
+    inproc.extend_from_slice(&settings);
+    inproc.extend_from_slice(&DRIVE);
+    let mem = json(&boomdyn(&inproc, dir.path()));
+    assert_eq!(mem["settings"]["nozzle_spacing_m"], 0.25);
+    for f in [
+        "/cv_field",
+        "/dose_ratio/min",
+        "/dose_ratio/max",
+        "/mean_dose_l_per_m2",
+    ] {
+        let (a, b) = (
+            from.pointer(f).unwrap().as_f64().unwrap(),
+            mem.pointer(f).unwrap().as_f64().unwrap(),
+        );
+        assert!(close(a, b), "{f}: from the folder {a}, in-process {b}");
+    }
+    // the folder's nozzles are 0.25 m apart: another spacing does not fit them
+    refused(&["--from", "d25", "--nozzle-spacing", "0.5"], dir.path());
+}
+
+/// A spacing that is not a positive length, or one whose nozzle record would pass the
+/// drive's memory bound, is refused before anything runs, by `drive` and by `deposit`.
+#[test]
+fn a_bad_nozzle_spacing_is_refused_by_drive_and_deposit() {
+    let dir = tempfile::tempdir().unwrap();
+    for spacing in ["0", "-0.5", "nan", "1e-7"] {
+        let out = boomdyn(
+            &["drive", "--out", "res", "--nozzle-spacing", spacing],
+            dir.path(),
+        );
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{spacing}: {stderr}");
+        assert!(stderr.contains("--nozzle-spacing"), "{spacing}: {stderr}");
+        assert!(!dir.path().join("res").exists(), "{spacing} wrote output");
+        refused(&["--nozzle-spacing", spacing, "--grid", "1e-8"], dir.path());
     }
 }

@@ -64,6 +64,11 @@ impl DriveOptions {
         }
     }
 
+    /// Output steps after t = 0: `round(duration / dt)`.
+    pub fn output_steps(&self) -> usize {
+        (self.duration / self.world.dt).round() as usize
+    }
+
     /// Checks the numbers (named by request parameter; the speed is valid by its type).
     pub fn validate(&self) -> Result<(), InputError> {
         let src = crate::error::REQUEST;
@@ -238,8 +243,8 @@ pub fn nozzle_positions(layout: &Layout, options: &DriveOptions) -> Result<Vec<f
     let spacing = options.nozzle_spacing_m;
     let reach = layout.booms.root_offset_m + layout.booms.length_m;
     let half = (reach / spacing + 1e-9).floor();
-    let steps = (options.duration / options.world.dt).round();
-    if (2.0 * half + 1.0) * (steps + 1.0) > MAX_NOZZLE_VALUES as f64 {
+    let steps = options.output_steps();
+    if (2.0 * half + 1.0) * (steps as f64 + 1.0) > MAX_NOZZLE_VALUES as f64 {
         return Err(InputError::invalid(
             crate::error::REQUEST,
             "nozzle_spacing",
@@ -284,7 +289,7 @@ pub fn run_layout(
     let mut inner = options.world;
     inner.dt = options.world.dt / options.substeps as f64;
     let mut world = DriveWorld::new(layout, road, &inner)?;
-    let steps = (options.duration / options.world.dt).round() as usize;
+    let steps = options.output_steps();
     let nozzle_y = nozzle_positions(layout, options)?;
     let mut samples = Vec::with_capacity(steps + 1);
     let mut nozzles = Vec::with_capacity(steps + 1);
@@ -440,7 +445,7 @@ pub fn run_linear(
         )
         .into());
     }
-    let steps = (options.duration / options.world.dt).round() as usize;
+    let steps = options.output_steps();
     let lin = super::linear::LinearModel::from_layout(layout)?;
     let nozzle_y = nozzle_positions(layout, options)?;
     let (samples, nozzles) = lin.respond_with_axis(

@@ -9,6 +9,9 @@
 //!   `x(h) = Phi x(0) + G0 u(0) + G1 (u(h) - u(0)) / h`, with `[Phi, G0, G1]` the top block row
 //!   of `exp([[A, b, 0], [0, 0, 1], [0, 0, 0]] h)` (Van Loan). Cost per step is one `n x n`
 //!   product: linear in the number of samples.
+//!
+//! A failure is an [`LtiError`] carrying the failing output sample's index; at a caller
+//! returning the crate's [`NumericalError`] it converts (`?`) with the same text.
 
 use std::collections::HashMap;
 
@@ -16,6 +19,37 @@ use nalgebra::{DMatrix, DVector};
 
 use crate::error::NumericalError;
 use crate::excitation::{PiecewiseLinear, RecordCursor};
+
+/// The error of an LTI response.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LtiError {
+    /// Output sample `step` (at `time`) is not finite: the system or its input overflowed.
+    #[error("solution diverged at t = {time} s (step {step}): non-finite output")]
+    NonFinite {
+        /// Index of the output sample, from 0.
+        step: usize,
+        /// Its time, s.
+        time: f64,
+    },
+}
+
+impl From<LtiError> for crate::error::Error {
+    fn from(e: LtiError) -> Self {
+        NumericalError::from(e).into()
+    }
+}
+
+impl From<LtiError> for NumericalError {
+    fn from(e: LtiError) -> Self {
+        match e {
+            LtiError::NonFinite { step, time } => NumericalError::Diverged {
+                time,
+                step,
+                detail: "non-finite output".into(),
+            },
+        }
+    }
+}
 
 /// Relative distance (in units of the output step) under which a record's sample time is
 /// taken to be on the output grid: far below any physical time scale, far above rounding.
@@ -100,7 +134,7 @@ impl LinearSystem {
         t0: f64,
         dt: f64,
         steps: usize,
-    ) -> Result<Vec<DVector<f64>>, NumericalError> {
+    ) -> Result<Vec<DVector<f64>>, LtiError> {
         let mut out = Vec::with_capacity(steps + 1);
         for k in 0..=steps {
             let t = k as f64 * dt;
@@ -124,7 +158,7 @@ impl LinearSystem {
         input: &PiecewiseLinear,
         dt: f64,
         steps: usize,
-    ) -> Result<Vec<DVector<f64>>, NumericalError> {
+    ) -> Result<Vec<DVector<f64>>, LtiError> {
         let tol = GRID_SNAP_TOLERANCE * dt;
         // snap sample times lying on the grid, keep the rest as interior breakpoints
         let mut breaks: Vec<f64> = Vec::new();
@@ -199,14 +233,44 @@ fn snap_to_record(cursor: &mut RecordCursor, t: f64, tol: f64) -> f64 {
     }
 }
 
-fn check_finite(y: &DVector<f64>, time: f64, step: usize) -> Result<(), NumericalError> {
+fn check_finite(y: &DVector<f64>, time: f64, step: usize) -> Result<(), LtiError> {
     if y.iter().all(|v| v.is_finite()) {
         Ok(())
     } else {
-        Err(NumericalError::Diverged {
-            time,
-            step,
-            detail: "non-finite output".into(),
-        })
+        Err(LtiError::NonFinite { step, time })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A response that overflows is an error at its first non-finite output sample (found
+    /// here independently, sample by sample from the step response), never a NaN in the
+    /// result; at the crate's boundary it keeps its text.
+    #[test]
+    fn an_overflowing_response_is_an_error_at_its_first_non_finite_sample() {
+        // x' = 100 x + u: the step response (e^(100 t) - 1) / 100 overflows f64 near t = 7.1 s
+        let system = LinearSystem {
+            a: DMatrix::from_element(1, 1, 100.0),
+            b: DVector::from_element(1, 1.0),
+            c: DMatrix::identity(1, 1),
+            d: DVector::zeros(1),
+        };
+        let (dt, steps) = (0.1, 100);
+        let first = (0..=steps)
+            .find(|&k| !system.step_state(k as f64 * dt)[0].is_finite())
+            .expect("the step response overflows within 10 s");
+        assert!(first > 0, "finite at first");
+        let e = system.pulse_response(1.0, 100.0, dt, steps).unwrap_err();
+        assert_eq!(
+            e,
+            LtiError::NonFinite {
+                step: first,
+                time: first as f64 * dt
+            }
+        );
+        let text = e.to_string();
+        assert_eq!(NumericalError::from(e).to_string(), text);
     }
 }

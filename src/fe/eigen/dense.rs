@@ -18,7 +18,7 @@
 use faer::{Mat, Side};
 
 use super::super::linalg::SymmetricProfile;
-use crate::error::NumericalError;
+use super::error::EigenError;
 
 /// Eigenpairs of `K phi = w^2 M phi`, ascending frequency, mass-normalised.
 #[derive(Debug, Clone)]
@@ -34,7 +34,7 @@ pub struct ModalBasis {
 pub fn solve_modes(
     stiffness: &SymmetricProfile,
     mass: &SymmetricProfile,
-) -> Result<ModalBasis, NumericalError> {
+) -> Result<ModalBasis, EigenError> {
     let n = stiffness.order();
     assert_eq!(mass.order(), n);
     let chol = stiffness.cholesky("stiffness K")?;
@@ -68,8 +68,9 @@ pub fn solve_modes(
     }
     let evd = a
         .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| NumericalError::NoConvergence {
-            what: "symmetric eigensolver".into(),
+        .map_err(|e| EigenError::NoConvergence {
+            solver: "symmetric eigensolver",
+            index: None,
             detail: format!("{e:?}"),
         })?;
     let s = evd.S().column_vector();
@@ -80,7 +81,7 @@ pub fn solve_modes(
     for k in (0..n).rev() {
         let mu = s[k];
         if mu.is_nan() || mu <= 0.0 {
-            return Err(NumericalError::NotPositiveDefinite {
+            return Err(EigenError::NotPositiveDefinite {
                 matrix: "mass M (reduced pencil)".into(),
                 index: k,
             });

@@ -24,8 +24,8 @@
 //! with `m` about `count + 20` for the cantilever, whose `mu_i` fall like `(2 i - 1)^-4`.
 
 use super::dense::ModalBasis;
+use super::error::EigenError;
 use super::tridiagonal::tridiagonal_eigen;
-use crate::error::NumericalError;
 use crate::fe::linalg::SymmetricProfile;
 
 /// Relative M-norm residual `|beta s_m| / theta` below which a Ritz pair is converged. The
@@ -73,7 +73,7 @@ pub fn lowest_modes(
     solve_stiffness: &dyn Fn(&mut [f64]),
     mass: &SymmetricProfile,
     count: usize,
-) -> Result<ModalBasis, NumericalError> {
+) -> Result<ModalBasis, EigenError> {
     let n = mass.order();
     assert!(count >= 1 && count <= n, "1 <= count <= order");
     let max_steps = n.min(count + LANCZOS_EXTRA_STEPS);
@@ -95,8 +95,9 @@ pub fn lowest_modes(
     let mut mq: Vec<Vec<f64>> = Vec::with_capacity(max_steps + 1);
     let norm = dot(&r, &start).sqrt();
     if !(norm.is_finite() && norm > 0.0) {
-        return Err(NumericalError::NoConvergence {
-            what: "Lanczos".into(),
+        return Err(EigenError::NoConvergence {
+            solver: "Lanczos",
+            index: Some(0),
             detail: format!("start vector has M-norm {norm}"),
         });
     }
@@ -122,8 +123,9 @@ pub fn lowest_modes(
         mass.mul_vec(&r, &mut m_r);
         let b = dot(&r, &m_r).max(0.0).sqrt();
         if !(a.is_finite() && b.is_finite()) {
-            return Err(NumericalError::NoConvergence {
-                what: "Lanczos".into(),
+            return Err(EigenError::NoConvergence {
+                solver: "Lanczos",
+                index: Some(j),
                 detail: format!("step {j}: alpha = {a}, beta = {b}"),
             });
         }
@@ -141,8 +143,9 @@ pub fn lowest_modes(
                 theta[i] > 0.0 && (b * last[i]).abs() <= LANCZOS_RESIDUAL_TOLERANCE * theta[i]
             });
             if exhausted && m < count {
-                return Err(NumericalError::NoConvergence {
-                    what: "Lanczos".into(),
+                return Err(EigenError::NoConvergence {
+                    solver: "Lanczos",
+                    index: Some(m),
                     detail: format!(
                         "the Krylov space closed after {m} steps, fewer than the {count} modes \
                          wanted"
@@ -159,8 +162,9 @@ pub fn lowest_modes(
             mq.push(m_r.iter().map(|v| v / b).collect());
         }
     }
-    Err(NumericalError::NoConvergence {
-        what: "Lanczos".into(),
+    Err(EigenError::NoConvergence {
+        solver: "Lanczos",
+        index: Some(max_steps),
         detail: format!(
             "the lowest {count} modes did not reach a relative residual of \
              {LANCZOS_RESIDUAL_TOLERANCE} in {max_steps} steps"
@@ -174,14 +178,14 @@ fn ritz_pairs(
     theta: &[f64],
     s: &[f64],
     count: usize,
-) -> Result<ModalBasis, NumericalError> {
+) -> Result<ModalBasis, EigenError> {
     let n = q[0].len();
     let m = q.len();
     let mut angular_frequency = Vec::with_capacity(count);
     let mut shapes = Vec::with_capacity(count);
     for (k, &mu) in theta.iter().enumerate().take(count) {
         if !(mu > 0.0 && mu.is_finite()) {
-            return Err(NumericalError::NotPositiveDefinite {
+            return Err(EigenError::NotPositiveDefinite {
                 matrix: "mass M (Lanczos Ritz value)".into(),
                 index: k,
             });

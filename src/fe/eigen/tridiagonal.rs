@@ -7,7 +7,7 @@
 //! backward stable like every orthogonal-rotation method (the eigenvalues to about
 //! `eps |T|`, tested against the dense solver).
 
-use crate::error::NumericalError;
+use super::error::EigenError;
 
 /// QL sweeps allowed per eigenvalue (LAPACK allows 30 per eigenvalue in `dsteqr`; the
 /// cubic convergence of the shifted QL needs two or three).
@@ -21,7 +21,7 @@ pub fn tridiagonal_eigen(
     alpha: &[f64],
     beta: &[f64],
     rows: usize,
-) -> Result<(Vec<f64>, Vec<f64>), NumericalError> {
+) -> Result<(Vec<f64>, Vec<f64>), EigenError> {
     let m = alpha.len();
     assert!(beta.len() + 1 == m || (m == 0 && beta.is_empty()));
     assert!(rows <= m);
@@ -50,8 +50,9 @@ pub fn tridiagonal_eigen(
             }
             sweeps += 1;
             if sweeps > MAX_SWEEPS_PER_EIGENVALUE {
-                return Err(NumericalError::NoConvergence {
-                    what: "Lanczos tridiagonal eigensolver (implicit QL)".into(),
+                return Err(EigenError::NoConvergence {
+                    solver: "Lanczos tridiagonal eigensolver (implicit QL)",
+                    index: Some(l),
                     detail: format!(
                         "eigenvalue {l} not isolated after {MAX_SWEEPS_PER_EIGENVALUE} sweeps"
                     ),
@@ -97,8 +98,9 @@ pub fn tridiagonal_eigen(
         }
     }
     if let Some(k) = d.iter().position(|x| !x.is_finite()) {
-        return Err(NumericalError::NoConvergence {
-            what: "Lanczos tridiagonal eigensolver (implicit QL)".into(),
+        return Err(EigenError::NoConvergence {
+            solver: "Lanczos tridiagonal eigensolver (implicit QL)",
+            index: Some(k),
             detail: format!("eigenvalue {k} is not finite"),
         });
     }
@@ -118,6 +120,21 @@ pub fn tridiagonal_eigen(
 mod tests {
     use super::*;
     use faer::{Mat, Side};
+
+    /// A non-finite entry is an error naming the eigenvalue where the QL stopped, never a NaN
+    /// eigenvalue; at the crate's boundary it keeps its text.
+    #[test]
+    fn a_non_finite_entry_is_an_error_with_its_index() {
+        let alpha = [1.0, f64::NAN, 2.0, 3.0];
+        let beta = [0.5, 0.5, 0.5];
+        let e = tridiagonal_eigen(&alpha, &beta, 1).unwrap_err();
+        match &e {
+            EigenError::NoConvergence { index: Some(k), .. } => assert!(*k < alpha.len(), "{e}"),
+            other => panic!("{other:?}"),
+        }
+        let text = e.to_string();
+        assert_eq!(crate::error::NumericalError::from(e).to_string(), text);
+    }
 
     /// Eigenvalues against faer's dense self-adjoint solver, and each pair's residual
     /// `|T v - theta v|` and the vectors' orthonormality: all to a few hundred units of

@@ -18,11 +18,10 @@ pub fn execute(args: &CompareArgs) -> Result<(), Error> {
             .map_err(|e| e.into_error(&args.measured, "tip"))?;
     let report = boomdyn::output::CompareReport::new(&args.measured, &result.summary, comparison);
     match args.format {
-        Format::Json => println!(
-            "{}",
-            serde_json::to_string_pretty(&report).expect("report serialises")
-        ),
-        Format::Text => print!("{}", boomdyn::output::format_compare_text(&report)),
+        Format::Json => {
+            super::stdout::line(&serde_json::to_string_pretty(&report).expect("report serialises"))?
+        }
+        Format::Text => super::stdout::emit(&boomdyn::output::format_compare_text(&report))?,
     }
     Ok(())
 }

@@ -17,14 +17,12 @@ pub fn execute(command: &DepositCommand) -> Result<(), Error> {
         boomdyn::output::write_folder(dir, &files)?;
     }
     match args.format {
-        Format::Json => println!(
-            "{}",
-            serde_json::to_string_pretty(&outcome.summary).expect("summary serialises")
-        ),
-        Format::Text => print!(
-            "{}",
-            boomdyn::output::deposit::format_deposit_text(&outcome.summary)
-        ),
+        Format::Json => super::stdout::line(
+            &serde_json::to_string_pretty(&outcome.summary).expect("summary serialises"),
+        )?,
+        Format::Text => super::stdout::emit(&boomdyn::output::deposit::format_deposit_text(
+            &outcome.summary,
+        ))?,
     }
     Ok(())
 }

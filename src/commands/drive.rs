@@ -49,8 +49,8 @@ pub fn execute(args: &DriveArgs) -> Result<(), Error> {
         )?;
     }
     match args.format {
-        Format::Json => println!("{json}"),
-        Format::Text => print!("{}", multibody::summary_text(&result)),
+        Format::Json => super::stdout::line(&json)?,
+        Format::Text => super::stdout::emit(&multibody::summary_text(&result))?,
     }
     Ok(())
 }

@@ -11,11 +11,10 @@ pub fn execute(args: &IdentifyDampingArgs) -> Result<(), Error> {
             .map_err(|e| e.into_error(&args.record, "x"))?;
     let report = boomdyn::output::DampingReport::new(&args.record, estimate);
     match args.format {
-        Format::Json => println!(
-            "{}",
-            serde_json::to_string_pretty(&report).expect("report serialises")
-        ),
-        Format::Text => print!("{}", boomdyn::output::format_damping_text(&report)),
+        Format::Json => {
+            super::stdout::line(&serde_json::to_string_pretty(&report).expect("report serialises"))?
+        }
+        Format::Text => super::stdout::emit(&boomdyn::output::format_damping_text(&report))?,
     }
     Ok(())
 }

@@ -9,6 +9,7 @@ pub mod identify_damping;
 pub mod modes;
 pub mod obstacle;
 pub mod run;
+pub mod stdout;
 pub mod sweep;
 #[cfg(feature = "report")]
 pub mod validate;

@@ -8,14 +8,14 @@ pub fn execute(args: &ModesArgs) -> Result<(), Error> {
     let model = boomdyn::model::load_model(args.model.as_deref())?;
     let table = args.table(&model)?;
     match args.format {
-        Format::Json => println!(
-            "{}",
-            serde_json::to_string_pretty(&table).expect("table serialises")
-        ),
-        Format::Text => print!(
-            "{}",
-            boomdyn::output::format_modes_text(&model, args.elements, &table)
-        ),
+        Format::Json => {
+            super::stdout::line(&serde_json::to_string_pretty(&table).expect("table serialises"))?
+        }
+        Format::Text => super::stdout::emit(&boomdyn::output::format_modes_text(
+            &model,
+            args.elements,
+            &table,
+        ))?,
     }
     Ok(())
 }

@@ -32,11 +32,10 @@ pub fn execute(args: &ObstacleArgs) -> Result<(), Error> {
         )?;
     }
     match args.format {
-        Format::Json => println!("{json}"),
-        Format::Text => print!(
-            "{}",
-            boomdyn::output::format_crossing_text(&crossing.summary)
-        ),
+        Format::Json => super::stdout::line(&json)?,
+        Format::Text => {
+            super::stdout::emit(&boomdyn::output::format_crossing_text(&crossing.summary))?
+        }
     }
     Ok(())
 }

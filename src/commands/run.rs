@@ -38,8 +38,8 @@ pub fn execute(args: &RunArgs) -> Result<(), Error> {
         )?;
     }
     match args.format {
-        Format::Json => println!("{json}"),
-        Format::Text => print!("{}", boomdyn::output::format_text(&result.summary)),
+        Format::Json => super::stdout::line(&json)?,
+        Format::Text => super::stdout::emit(&boomdyn::output::format_text(&result.summary))?,
     }
     Ok(())
 }

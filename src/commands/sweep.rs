@@ -10,12 +10,12 @@ use boomdyn::{Error, InputError};
 pub fn execute(args: &SweepArgs) -> Result<(), Error> {
     if let Some(SweepAction::Merge { dir }) = &args.action {
         let r = boomdyn::sweep::merge_shards(dir)?;
-        println!(
+        super::stdout::line(&format!(
             "merged {} shards: {} rows -> {}",
             r.shards,
             r.rows,
             r.path.display()
-        );
+        ))?;
         return Ok(());
     }
     use boomdyn::model::{check_dt, check_duration, check_modes};
@@ -162,16 +162,16 @@ pub fn execute(args: &SweepArgs) -> Result<(), Error> {
         String::new()
     };
     if stats.cases > 0 {
-        println!(
+        super::stdout::line(&format!(
             "{} cases{of}{skipped} in {:.3} s ({:.0} cases/s); tip (absolute) up to {:+.4} m, down to {:+.4} m",
             stats.cases,
             seconds,
             stats.cases as f64 / seconds,
             stats.tip_abs_max,
             stats.tip_abs_min
-        );
+        ))?;
     } else {
-        println!("0 cases{of}{skipped}: nothing left to run");
+        super::stdout::line(&format!("0 cases{of}{skipped}: nothing left to run"))?;
     }
     Ok(())
 }

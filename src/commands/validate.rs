@@ -11,6 +11,6 @@ pub fn execute(args: &ValidateArgs) -> Result<(), Error> {
     let files = boomdyn::report::generate(&model)?;
     let refs: Vec<(&str, Vec<u8>)> = files.iter().map(|(n, b)| (n.as_str(), b.clone())).collect();
     boomdyn::output::write_folder(&out, &refs)?;
-    println!("wrote {} files to {}", files.len(), out.display());
+    super::stdout::line(&format!("wrote {} files to {}", files.len(), out.display()))?;
     Ok(())
 }

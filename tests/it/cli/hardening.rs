@@ -289,3 +289,50 @@ fn item10_messages_name_the_right_thing_in_human_words() {
     let out = boomdyn(&["obstacle", "--model", "heavy.toml"], dir.path());
     assert_refused(&out, &["sprayer.mass_kg"]);
 }
+
+/// A reader that goes away (`boomdyn run --format json | head -1`) ends the output quietly
+/// with exit 0, every command's way; `println!` panicked there with exit 101. Standard output
+/// that cannot be written for another reason (a full disk: `/dev/full`) is exit 1 with a
+/// message naming it.
+#[test]
+fn item1_a_closed_pipe_ends_the_output_quietly_and_a_full_disk_is_an_error() {
+    use std::process::Stdio;
+    let dir = tempfile::tempdir().unwrap();
+    for args in [
+        &["run", "--format", "json"][..],
+        &["modes", "--count", "3"],
+        &[
+            "drive",
+            "--duration",
+            "0.2",
+            "--boom-modes",
+            "2",
+            "--format",
+            "json",
+        ],
+    ] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_boomdyn"))
+            .args(args)
+            .current_dir(dir.path())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("binary runs");
+        // the reader hangs up before the command has printed anything
+        drop(child.stdout.take());
+        let out = child.wait_with_output().unwrap();
+        let e = stderr(&out);
+        assert_eq!(out.status.code(), Some(0), "{args:?}: {e}");
+        assert!(!e.contains("panicked"), "{args:?}: {e}");
+        let full = std::fs::File::create("/dev/full").unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_boomdyn"))
+            .args(args)
+            .current_dir(dir.path())
+            .stdout(full)
+            .output()
+            .unwrap();
+        let e = stderr(&out);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {e}");
+        assert!(e.contains("cannot write standard output"), "{args:?}: {e}");
+    }
+}

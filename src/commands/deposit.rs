@@ -8,7 +8,13 @@ use boomdyn::Error;
 /// Runs the command.
 pub fn execute(command: &DepositCommand) -> Result<(), Error> {
     let args = &command.args;
-    let outcome = boomdyn::deposit::run_deposit(&args.request()?)?;
+    let request = args.request()?;
+    if let boomdyn::deposit::MotionSource::Drive(d) = &request.source {
+        for w in boomdyn::multibody::drive_warnings(&d.model, &d.terrain, &d.options, d.solver)? {
+            crate::cli::warn(&w);
+        }
+    }
+    let outcome = boomdyn::deposit::run_deposit(&request)?;
     for w in &outcome.summary.warnings {
         crate::cli::warn(w);
     }

@@ -28,6 +28,9 @@ pub fn execute(args: &DriveArgs) -> Result<(), Error> {
         crate::cli::DriveSolverArg::Rapier => multibody::DriveSolver::Rapier,
         crate::cli::DriveSolverArg::Linear => multibody::DriveSolver::Linear,
     };
+    for w in multibody::drive_warnings(&model, &terrain, &options, solver)? {
+        crate::cli::warn(&w);
+    }
     let result = multibody::run_terrain(&model, &terrain, &options, solver, &mut progress)?;
     if let Some(b) = &bar {
         b.finish_and_clear();

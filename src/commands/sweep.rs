@@ -109,8 +109,13 @@ pub fn execute(args: &SweepArgs) -> Result<(), Error> {
         shard,
     };
     if let boomdyn::sweep::SweepMethod::Drive(d) = &settings.method {
-        // the first case's options, layout and road, before anything is written
-        boomdyn::sweep::check_drive_case(&spec.case(0), d, dt, settings.steps)?;
+        // every case's options, layout, step guard and road, before anything is written (a
+        // drive case runs for milliseconds; its check costs a small share of that)
+        let mut case = spec.case(0);
+        for i in 0..spec.len() {
+            spec.fill_case(i, &mut case);
+            boomdyn::sweep::check_drive_case(&case, d, dt, settings.steps)?;
+        }
     }
     let spec_text = format!(
         "# boomdyn sweep spec v1\n{}{}",

@@ -407,6 +407,10 @@ pub fn run_terrain(
     // before the layout and the road, so a bad step is named before either is built
     options.validate()?;
     let layout = Layout::from_model(model, &options.layout)?;
+    if solver == DriveSolver::Rapier {
+        // the refusals; the warnings are `drive_warnings`'
+        step_guard(model, &layout, terrain, options)?;
+    }
     let (road, name) = build_road(model, &layout, terrain, options)?;
     match solver {
         DriveSolver::Rapier => run_layout(model, &layout, road, &name, options, progress),
@@ -422,6 +426,50 @@ pub fn run_terrain(
             run_linear(model, &layout, road.as_ref(), &edges, &name, options)
         }
     }
+}
+
+/// The step guard's warnings for the drive [`run_terrain`] would run
+/// ([`super::guards::step_warnings`]: too few steps per tyre or suspension bounce, per boom
+/// mode or per road feature), or its refusal. The linear reference needs none: it is exact
+/// for a road linear between its samples, with breakpoints at the block's edges.
+pub fn drive_warnings(
+    model: &Model,
+    terrain: &TerrainChoice,
+    options: &DriveOptions,
+    solver: DriveSolver,
+) -> Result<Vec<String>, Error> {
+    options.validate()?;
+    if solver == DriveSolver::Linear {
+        return Ok(Vec::new());
+    }
+    let layout = Layout::from_model(model, &options.layout)?;
+    Ok(step_guard(model, &layout, terrain, options)?)
+}
+
+/// The step guard ([`super::guards::step_warnings`]) of a drive of `layout` over `terrain`:
+/// its warnings, or its refusal. The road's shortest feature is the block's length or the
+/// ISO 8608 profile's shortest wavelength; a measured file is not checked.
+pub fn step_guard(
+    model: &Model,
+    layout: &Layout,
+    terrain: &TerrainChoice,
+    options: &DriveOptions,
+) -> Result<Vec<String>, InputError> {
+    let feature = match terrain {
+        TerrainChoice::Block(_) => Some(("the block's length", model.obstacle.length)),
+        TerrainChoice::Iso8608 { .. } => Some((
+            "the ISO 8608 profile's shortest wavelength",
+            1.0 / crate::terrain::N_MAX_CYCLES_PER_M,
+        )),
+        TerrainChoice::File(_) => None,
+    };
+    let grid = super::guards::GuardedSteps {
+        dt_s: options.world.dt,
+        substeps: options.substeps,
+        duration_s: options.duration,
+        speed: options.world.speed,
+    };
+    super::guards::step_warnings(layout, grid, feature)
 }
 
 /// The linear reference (`super::linear`) on the same grid: point contact only; the nozzle

@@ -11,6 +11,7 @@ pub(crate) mod boom;
 pub(crate) mod chain;
 pub(crate) mod drive;
 pub(crate) mod files;
+pub(crate) mod guards;
 pub(crate) mod road;
 pub(crate) mod world;
 
@@ -21,6 +22,7 @@ pub use linear::*;
 
 pub use drive::*;
 pub use files::*;
+pub use guards::{step_warnings, GuardedSteps, RoadFeatureLength, MIN_STABLE_STEPS, MIN_STEPS};
 pub use road::*;
 pub use world::*;
 

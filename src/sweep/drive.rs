@@ -56,12 +56,9 @@ pub fn check_drive_case(
     let options = drive_options(case, settings, dt, steps);
     options.validate()?;
     let layout = Layout::from_model(&case.model, &options.layout)?;
-    drive::build_road(
-        &case.model,
-        &layout,
-        &terrain_choice(&case.drive.road),
-        &options,
-    )?;
+    let choice = terrain_choice(&case.drive.road);
+    drive::step_guard(&case.model, &layout, &choice, &options)?;
+    drive::build_road(&case.model, &layout, &choice, &options)?;
     Ok(())
 }
 
@@ -92,6 +89,8 @@ pub fn solve_drive(
     let model = &case.model;
     let layout = Layout::from_model(model, &options.layout)?;
     let choice = terrain_choice(&case.drive.road);
+    // the step guard's refusals (a sweep prints no per-case warnings)
+    drive::step_guard(model, &layout, &choice, &options)?;
     let (road, name) = drive::build_road(model, &layout, &choice, &options)?;
     let r = drive::run_layout(model, &layout, road, &name, &options, &mut |_, _| {})?;
     let s = &r.summary;

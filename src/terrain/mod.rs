@@ -25,7 +25,7 @@ mod track;
 pub use feature::{FeatureShape, RoadFeature, BLOCK_HEIGHT_M, BLOCK_LENGTH_M};
 pub use fft::fft_in_place;
 pub use file::{parse_profile_csv, read_profile_csv};
-pub use iso8608::{Iso8608Class, Iso8608Profile};
+pub use iso8608::{Iso8608Class, Iso8608Profile, N_MAX_CYCLES_PER_M};
 pub use road::Road;
 pub use sampled::SampledTracks;
 pub use track::{Side, Track};

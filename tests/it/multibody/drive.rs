@@ -540,3 +540,87 @@ fn analytic_bias_accelerations_match_the_difference_of_rapiers_kinematics() {
         }
     }
 }
+
+/// Issue 11's step guard on the drive: a step at which a wheel's bounce on its tyre, or the
+/// block passing under the tyres, cannot be followed is refused (exit 2, the parameter named,
+/// nothing written); one that resolves them poorly warns, from `drive` and from `deposit`'s
+/// in-process drive; the defaults and a coarse step divided into substeps do neither.
+#[test]
+fn cli_step_guard_refuses_warns_and_keeps_quiet_at_the_defaults() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |args: &[&str]| {
+        let out = boomdyn()
+            .args(args)
+            .current_dir(dir.path())
+            .output()
+            .unwrap();
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let refused: [(&[&str], &[&str]); 4] = [
+        // 0.1 s: 1.8 steps per period of a front wheel's 5.6 Hz bounce
+        (&["--dt", "0.1"], &["--dt", "bounce"]),
+        // 1e9 km/h: the block passes between two steps
+        (&["--speed", "1e9"], &["--speed", "block"]),
+        // 200 km/h: 5.6 cm per step over the 0.1 m block, 1.8 steps
+        (&["--speed", "200"], &["--speed", "block"]),
+        (&["--dt", "6", "--duration", "5"], &["--dt", "duration"]),
+    ];
+    for (args, words) in refused {
+        let mut all = vec!["drive", "--out", "res"];
+        all.extend_from_slice(args);
+        let (code, e) = run(&all);
+        assert_eq!(code, Some(2), "{args:?}: {e}");
+        for w in words {
+            assert!(e.contains(w), "{args:?}: `{w}` missing from {e}");
+        }
+        assert!(!dir.path().join("res").exists(), "{args:?} wrote output");
+    }
+    let short = ["--duration", "1", "--boom-modes", "2"];
+    let warned: [(&[&str], &str); 2] = [
+        // 9 steps per period of the bounce (and of boom mode 2)
+        (&["--dt", "0.02"], "bounce"),
+        // 30 km/h: 12 steps over the block
+        (&["--speed", "30"], "block"),
+    ];
+    for command in ["drive", "deposit"] {
+        for (args, word) in warned {
+            let mut all = vec![command];
+            all.extend_from_slice(args);
+            all.extend_from_slice(&short);
+            if command == "deposit" {
+                all.extend_from_slice(&["--grid", "0.05"]);
+            }
+            let (code, e) = run(&all);
+            assert_eq!(code, Some(0), "{all:?}: {e}");
+            assert!(e.contains("warning") && e.contains(word), "{all:?}: {e}");
+        }
+    }
+    // a sweep checks every case before it writes: the second speed is refused
+    let (code, e) = run(&[
+        "sweep",
+        "--method",
+        "drive",
+        "--speeds",
+        "4,200",
+        "--duration",
+        "0.5",
+        "--out",
+        "res",
+    ]);
+    assert_eq!(code, Some(2), "{e}");
+    assert!(e.contains("--speed") && e.contains("block"), "{e}");
+    assert!(!dir.path().join("res").exists(), "the sweep wrote output");
+    for args in [
+        &short[..],
+        &["--dt", "0.01", "--substeps", "10", "--duration", "1"],
+    ] {
+        let mut all = vec!["drive"];
+        all.extend_from_slice(args);
+        let (code, e) = run(&all);
+        assert_eq!(code, Some(0), "{args:?}: {e}");
+        assert!(!e.contains("warning"), "{args:?}: {e}");
+    }
+}

@@ -74,13 +74,18 @@ pub fn rapier_record(
     duration: f64,
     input: RapierInput,
 ) -> Result<PiecewiseLinear, Error> {
-    let mut config = CrossingConfig::defaults(model, speed);
-    config.duration = duration + config.dt;
-    let crossing = run_crossing(model, &config)?;
+    let crossing = run_crossing(model, &rapier_config(model, speed, duration))?;
     Ok(match input {
         RapierInput::RoadEquivalent => crossing.front_road_equivalent_record(model),
         RapierInput::TyreForce => crossing.front_dynamic_record(),
     })
+}
+
+/// The crossing [`rapier_record`] runs: the chassis' defaults over `duration` plus one step.
+fn rapier_config(model: &Model, speed: ForwardSpeed, duration: f64) -> CrossingConfig {
+    let mut config = CrossingConfig::defaults(model, speed);
+    config.duration = duration + config.dt;
+    config
 }
 
 /// Which models a run solves.
@@ -464,9 +469,18 @@ fn record_summary(kind: &str, path: &std::path::Path) -> ExcitationSummary {
 /// Runs the closed-form cascade for a request.
 pub fn run(model: &Model, request: &RunRequest) -> Result<RunResult, Error> {
     validate_request(request)?;
+    // the crossing's own step guard first: its refusals stop the run before anything is built
+    let crossing_warnings = match &request.excitation {
+        ExcitationRequest::Rapier { .. } => crate::chassis::step_warnings(
+            model,
+            &rapier_config(model, request.speed, request.duration),
+        )?,
+        _ => Vec::new(),
+    };
     let (excitation, excitation_summary) = build_excitation(model, request)?;
     let parameters = CascadeParameters::from_model(model, request.modes)?;
-    let warnings = sampling_warnings(&parameters, request.dt)?;
+    let mut warnings = sampling_warnings(&parameters, request.dt)?;
+    warnings.extend(crossing_warnings);
     let cascade = Cascade::new(parameters);
     let mut response = cascade.respond(
         &excitation,

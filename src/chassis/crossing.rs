@@ -109,9 +109,10 @@ pub const MIN_STEPS_PER_BOUNCE: f64 = crate::fe::guards::MIN_STEPS_PER_PERIOD;
 pub const MIN_STABLE_STEPS_PER_BOUNCE: f64 = 2.0;
 
 /// The guard on the rapier step against each axle's bounce on its tyres,
-/// `f = sqrt(k / m) / (2 pi)` with the axle's static load as mass: a warning below
-/// `MIN_STEPS_PER_BOUNCE` steps a period, refused below `MIN_STABLE_STEPS_PER_BOUNCE`
-/// (and a step longer than the duration is refused).
+/// `f = sqrt(k / m) / (2 pi)` with the axle's static load as mass, and against the block
+/// passing under the tyre (its length over the distance travelled per step, `v dt`): a
+/// warning below `MIN_STEPS_PER_BOUNCE` steps a period (or a block), refused below
+/// `MIN_STABLE_STEPS_PER_BOUNCE` (and a step longer than the duration is refused).
 pub fn step_warnings(model: &Model, config: &CrossingConfig) -> Result<Vec<String>, InputError> {
     config.validate()?;
     let src = crate::error::REQUEST;
@@ -164,7 +165,52 @@ pub fn step_warnings(model: &Model, config: &CrossingConfig) -> Result<Vec<Strin
             ));
         }
     }
+    if config.with_obstacle {
+        // the block passing under the tyre at the forward speed: its length in steps
+        out.extend(road_feature_guard(
+            "the block's length",
+            model.obstacle.length,
+            config.speed,
+            config.dt,
+        )?);
+    }
     Ok(out)
+}
+
+/// The guard on a road feature of `length` (m; `name` says what it is) passed at `speed`
+/// with step `dt`: its steps, `length / (v dt)`, give a warning below
+/// [`MIN_STEPS_PER_BOUNCE`] and the refusal (naming parameter `speed`) below
+/// [`MIN_STABLE_STEPS_PER_BOUNCE`], where a tyre could pass over it between two steps.
+pub fn road_feature_guard(
+    name: &str,
+    length: f64,
+    speed: ForwardSpeed,
+    dt: f64,
+) -> Result<Option<String>, InputError> {
+    let v = speed.m_per_s();
+    let steps = length / (v * dt);
+    if steps < MIN_STABLE_STEPS_PER_BOUNCE {
+        return Err(InputError::invalid(
+            crate::error::REQUEST,
+            "speed",
+            speed.km_h(),
+            format!(
+                "at {:.4} m per step the road's shortest feature, {name} ({length} m), gets \
+                 {steps:.2} steps, fewer than {MIN_STABLE_STEPS_PER_BOUNCE}: the tyres would \
+                 pass over it unseen (use a step of at most {:.3e} s, or a lower speed)",
+                v * dt,
+                length / (MIN_STEPS_PER_BOUNCE * v)
+            ),
+        ));
+    }
+    Ok((steps < MIN_STEPS_PER_BOUNCE).then(|| {
+        format!(
+            "at {:.4} m per step the road's shortest feature, {name} ({length} m), gets \
+             {steps:.1} steps, fewer than {MIN_STEPS_PER_BOUNCE}: the tyre forces are poorly \
+             resolved",
+            v * dt
+        )
+    }))
 }
 
 /// Time for the rear wheels to clear the block plus [`SETTLE_TIME`], s.

@@ -15,8 +15,9 @@
 //!   `(w dt)^2 / 12`).
 //! - The road: the distance travelled per step, `v dt`, against the road's shortest feature,
 //!   the block's length or the ISO 8608 profile's shortest wavelength
-//!   (`1 / N_MAX_CYCLES_PER_M`). A measured file is not checked: its sample spacing says
-//!   nothing of its features.
+//!   (`1 / N_MAX_CYCLES_PER_M`), by the planar crossing's rule
+//!   ([`crate::chassis::road_feature_guard`]). A measured file is not checked: its sample
+//!   spacing says nothing of its features.
 
 use super::layout::Layout;
 use crate::error::InputError;
@@ -27,7 +28,7 @@ pub const MIN_STEPS: f64 = crate::fe::guards::MIN_STEPS_PER_PERIOD;
 
 /// Fewest steps per period of a bounce, or per road feature, below which the drive cannot
 /// follow it at all: refused.
-pub const MIN_STABLE_STEPS: f64 = crate::chassis::crossing::MIN_STABLE_STEPS_PER_BOUNCE;
+pub const MIN_STABLE_STEPS: f64 = crate::chassis::MIN_STABLE_STEPS_PER_BOUNCE;
 
 /// The booms' modes the guard checks (the Rayleigh fit's two, which carry the tip).
 const CHECKED_BOOM_MODES: usize = 2;
@@ -127,31 +128,9 @@ pub fn step_warnings(
         }
     }
     if let Some((name, length)) = feature {
-        let v = grid.speed.m_per_s();
-        let steps = length / (v * dt);
-        if steps < MIN_STABLE_STEPS {
-            return Err(InputError::invalid(
-                src,
-                "speed",
-                grid.speed.km_h(),
-                format!(
-                    "at {:.4} m per inner step the road's shortest feature, {name} ({length} \
-                     m), gets {steps:.2} steps, fewer than {MIN_STABLE_STEPS}: the tyres would \
-                     pass over it unseen (use an inner step of at most {:.3e} s, or a lower \
-                     speed)",
-                    v * dt,
-                    length / (MIN_STEPS * v)
-                ),
-            ));
-        }
-        if steps < MIN_STEPS {
-            out.push(format!(
-                "at {:.4} m per inner step the road's shortest feature, {name} ({length} m), \
-                 gets {steps:.1} steps, fewer than {MIN_STEPS}: the tyre forces are poorly \
-                 resolved",
-                v * dt
-            ));
-        }
+        out.extend(crate::chassis::road_feature_guard(
+            name, length, grid.speed, dt,
+        )?);
     }
     Ok(out)
 }

@@ -189,6 +189,34 @@ fn item5_coarse_steps_are_refused_or_warned() {
     assert!(!stderr(&quiet).contains("warning"), "{}", stderr(&quiet));
 }
 
+/// The rapier crossing's guard covers the block passing under the tyre at the forward speed
+/// as well as the tyre's bounce: at 200 km/h and a 1 ms step the 0.1 m block gets 1.8 steps
+/// and is refused (it had been crossed silently, rc 0), from `obstacle` and from `run
+/// --excitation rapier`; 30 km/h (12 steps) warns; the default speed does neither.
+#[test]
+fn item5_the_block_passing_under_the_tyre_is_guarded_too() {
+    let dir = tempfile::tempdir().unwrap();
+    for command in [&["obstacle"][..], &["run", "--excitation", "rapier"]] {
+        let with = |speed: &str| {
+            let mut args = command.to_vec();
+            args.extend_from_slice(&["--speed", speed]);
+            boomdyn(&args, dir.path())
+        };
+        assert_refused(&with("200"), &["--speed", "block"]);
+        assert_refused(&with("1e9"), &["--speed", "block"]);
+        let warned = with("30");
+        assert_eq!(warned.status.code(), Some(0), "{}", stderr(&warned));
+        assert!(
+            stderr(&warned).contains("warning") && stderr(&warned).contains("block"),
+            "{}",
+            stderr(&warned)
+        );
+        let quiet = with("4");
+        assert_eq!(quiet.status.code(), Some(0), "{}", stderr(&quiet));
+        assert!(!stderr(&quiet).contains("warning"), "{}", stderr(&quiet));
+    }
+}
+
 #[test]
 fn item7a_hht_alpha_with_another_solver_is_refused() {
     let dir = tempfile::tempdir().unwrap();

@@ -109,11 +109,11 @@ pub fn execute(args: &SweepArgs) -> Result<(), Error> {
         shard,
     };
     if let boomdyn::sweep::SweepMethod::Drive(d) = &settings.method {
-        // every case's options, layout, step guard and road, before anything is written (a
-        // drive case runs for milliseconds; its check costs a small share of that)
+        // every case of this shard (options, layout, step guard, road) before anything is
+        // written: a drive case runs for milliseconds, its check costs a small share of that
         let mut case = spec.case(0);
-        for i in 0..spec.len() {
-            spec.fill_case(i, &mut case);
+        for position in 0..shard.cases_of(spec.len()) {
+            spec.fill_case(shard.case_index(position), &mut case);
             boomdyn::sweep::check_drive_case(&case, d, dt, settings.steps)?;
         }
     }

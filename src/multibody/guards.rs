@@ -8,9 +8,10 @@
 //!   static load: the contact's explicit step cannot follow it below [`MIN_STABLE_STEPS`]
 //!   (the planar crossing's rule, [`crate::chassis::step_warnings`]).
 //! - The frame's bounce on its suspension with the booms' mass, `f = sqrt(k2 / (m2 + 2 rho A
-//!   L)) / (2 pi)` (the paper's stage 2, eq. (3), with the booms on it).
+//!   L)) / (2 pi)` (the paper's suspension stage, eq. (8), with the booms on it).
 //! - The booms' first two clamped modes, `w_i = (beta_i L)^2 sqrt(E I / (rho A)) / L^2`
-//!   (paper eq. (18)), which carry the tip's motion: warned, never refused (the booms'
+//!   (the paper's cantilever, eq. (9)-(48), with its frequency equation corrected as in
+//!   PHYSICS.md), which carry the tip's motion: warned, never refused (the booms'
 //!   Newmark step is unconditionally stable; it lengthens their period by about
 //!   `(w dt)^2 / 12`).
 //! - The road: the distance travelled per step, `v dt`, against the road's shortest feature,

@@ -624,3 +624,31 @@ fn cli_step_guard_refuses_warns_and_keeps_quiet_at_the_defaults() {
         assert!(!e.contains("warning"), "{args:?}: {e}");
     }
 }
+
+/// Diagnostic (run with `--ignored --nocapture`): the energy error's floor against the size
+/// of the motion. A floor from the step would not depend on the amplitude once the motion
+/// is linear; one from terms the model drops that are a product of velocities grows with it.
+#[test]
+#[ignore = "diagnostic table, asserts nothing"]
+fn diagnose_the_energy_floor_against_the_amplitude() {
+    let model = load_model(None).unwrap();
+    for v0 in [0.025, 0.05, 0.1, 0.2, 0.4] {
+        for dt in [1e-3, 2.5e-4] {
+            let mut o = DriveOptions::defaults();
+            o.world.dt = dt;
+            o.world.dampers_off = true;
+            o.world.initial_heave_velocity = v0;
+            o.layout.boom_modes = Some(DEFAULT_BOOM_MODES);
+            let layout = Layout::from_model(&model, &o.layout).unwrap();
+            let mut w = DriveWorld::new(&layout, Box::new(FlatRoad), &o.world).unwrap();
+            w.step().unwrap();
+            let e0 = w.energy();
+            let mut worst: f64 = 0.0;
+            for _ in 0..(10.0 / dt) as usize {
+                w.step().unwrap();
+                worst = worst.max(((w.energy() - e0) / e0).abs());
+            }
+            println!("v0 {v0} m/s, dt {dt}: max |E - E0| / E0 = {worst:.3e}");
+        }
+    }
+}

@@ -590,3 +590,72 @@ fn coupled_axle_mass_must_stay_positive() {
     let e = coupled_system(&boom, &p).unwrap_err().to_string();
     assert!(e.contains("sprayer.front_axle_mass_kg"), "{e}");
 }
+
+/// Diagnostic (run with `--ignored --nocapture`): roll's self-convergence on the 1 mm bump
+/// with the dampers on and off. If the first-order share came from the tyre dampers' road
+/// rate, it would leave with them.
+#[test]
+#[ignore = "diagnostic table, asserts nothing"]
+fn diagnose_the_roll_order_with_and_without_dampers() {
+    for (label, which) in [
+        ("all dampers", 0),
+        ("no dampers", 1),
+        ("no tyre dampers", 2),
+        ("no suspension damper", 3),
+        ("no roll damper", 4),
+    ] {
+        let mut model = model();
+        match which {
+            2 => {
+                model.sprayer.tyre_damping = 0.0;
+                model.chassis.rear_tyre_damping = 0.0;
+            }
+            3 => model.suspension.damping = 0.0,
+            4 => model.multibody.roll_damping = 0.0,
+            _ => {}
+        }
+        let dampers_off = which == 1;
+        let layout = layout_of(&model, 10, None, false);
+        let runs = [1usize, 2, 4].map(|substeps| {
+            let options = WorldOptions {
+                speed: crate::support::mps(SPEED_6_KMH),
+                dt: 1e-3 / substeps as f64,
+                contact: ContactModel::Point,
+                coupling: BoomCoupling::TwoWay,
+                initial_heave_velocity: 0.0,
+                dampers_off,
+            };
+            let mut world =
+                DriveWorld::new(&layout, Box::new(bump(1e-3, Side::Left)), &options).unwrap();
+            let mut out = [vec![], vec![], vec![]];
+            for _ in 0..4000 {
+                let mut s = world.sample();
+                for _ in 0..substeps {
+                    s = world.step().unwrap();
+                }
+                out[0].push(s.tip_abs[0]);
+                out[1].push(s.tip_abs[1]);
+                out[2].push(s.roll);
+            }
+            out
+        });
+        for (i, name) in ["tip_left_abs", "tip_right_abs", "roll"].iter().enumerate() {
+            let scale = peak(&runs[2][i]);
+            let diff = |a: &[f64], b: &[f64]| {
+                a.iter()
+                    .zip(b)
+                    .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+                    / scale
+            };
+            let (d12, d24) = (
+                diff(&runs[0][i], &runs[1][i]),
+                diff(&runs[1][i], &runs[2][i]),
+            );
+            println!(
+                "{label}: {name}: 1 -> 0.5 ms {d12:.3e}, 0.5 -> 0.25 ms {d24:.3e}, ratio \
+                 {:.2}",
+                d12 / d24
+            );
+        }
+    }
+}

@@ -483,8 +483,10 @@ fn rapier_step_is_second_order_on_the_small_bump() {
             "{name}: change 1 -> 0.5 ms {d12:.3e}, 0.5 -> 0.25 ms {d24:.3e} of peak, ratio {:.2}",
             d12 / d24
         );
-        // roll keeps a first-order share (measured ratio 2.2, change 1.2e-4 of peak from 1 to
-        // 0.5 ms, under the bound): its order is reported, not asserted
+        // roll keeps a first-order share here (measured ratio 2.2, change 1.2e-4 of peak from
+        // 1 to 0.5 ms): the tyre dampers' force jumps with the half-sine's slope at its ends;
+        // on a bump with a continuous slope roll is second order too, asserted in
+        // `rapier_step_is_second_order_in_roll_on_a_smooth_bump`
         if i < 2 {
             assert!(
                 d12 / d24 > RAPIER_ORDER_RATIO,
@@ -591,9 +593,93 @@ fn coupled_axle_mass_must_stay_positive() {
     assert!(e.contains("sprayer.front_axle_mass_kg"), "{e}");
 }
 
-/// Diagnostic (run with `--ignored --nocapture`): roll's self-convergence on the 1 mm bump
-/// with the dampers on and off. If the first-order share came from the tyre dampers' road
-/// rate, it would leave with them.
+/// A `h (1 - cos(2 pi u)) / 2` bump, `u = (x - start) / length` in [0, 1], under the left
+/// track: the half-sine's length and height, with a continuous slope at both ends.
+struct SmoothBump {
+    height: f64,
+}
+
+impl RoadProfile for SmoothBump {
+    fn height(&self, track: boomdyn::multibody::Track, x: f64) -> f64 {
+        let u = (x - BUMP_START_M) / BUMP_LENGTH_M;
+        if track == boomdyn::multibody::Track::Left && (0.0..=1.0).contains(&u) {
+            0.5 * self.height * (1.0 - (2.0 * std::f64::consts::PI * u).cos())
+        } else {
+            0.0
+        }
+    }
+}
+
+/// The self-convergence of tip_left_abs, tip_right_abs and roll on `road` (1, 0.5 and 0.25
+/// ms, output every 1 ms, 4 s): the changes from 1 to 0.5 ms and from 0.5 to 0.25 ms, as
+/// shares of the finest run's peak.
+fn self_convergence(
+    model: &Model,
+    dampers_off: bool,
+    road: impl Fn() -> Box<dyn RoadProfile>,
+) -> [(f64, f64); 3] {
+    let layout = layout_of(model, 10, None, false);
+    let runs = [1usize, 2, 4].map(|substeps| {
+        let options = WorldOptions {
+            speed: crate::support::mps(SPEED_6_KMH),
+            dt: 1e-3 / substeps as f64,
+            contact: ContactModel::Point,
+            coupling: BoomCoupling::TwoWay,
+            initial_heave_velocity: 0.0,
+            dampers_off,
+        };
+        let mut world = DriveWorld::new(&layout, road(), &options).unwrap();
+        let mut out = [vec![], vec![], vec![]];
+        for _ in 0..4000 {
+            let mut s = world.sample();
+            for _ in 0..substeps {
+                s = world.step().unwrap();
+            }
+            out[0].push(s.tip_abs[0]);
+            out[1].push(s.tip_abs[1]);
+            out[2].push(s.roll);
+        }
+        out
+    });
+    std::array::from_fn(|i| {
+        let scale = peak(&runs[2][i]);
+        let diff = |a: &[f64], b: &[f64]| {
+            a.iter()
+                .zip(b)
+                .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+                / scale
+        };
+        (
+            diff(&runs[0][i], &runs[1][i]),
+            diff(&runs[1][i], &runs[2][i]),
+        )
+    })
+}
+
+/// The step is second order in roll too, once the road's slope is continuous: on the
+/// `1 - cos` bump, every damper on, the three series converge with ratio about 4 (measured
+/// 4.00 for roll). On the half-sine bump roll's ratio is about 2.2 (reported, not asserted,
+/// in `rapier_step_is_second_order_on_the_small_bump`): the tyre dampers' force jumps with
+/// the half-sine's slope at its ends, an impulse that a fixed step places only to within dt
+/// (`diagnose_the_roll_order_with_and_without_dampers`).
+#[test]
+fn rapier_step_is_second_order_in_roll_on_a_smooth_bump() {
+    let changes = self_convergence(&model(), false, || Box::new(SmoothBump { height: 1e-3 }));
+    for (name, (d12, d24)) in ["tip_left_abs", "tip_right_abs", "roll"]
+        .iter()
+        .zip(changes)
+    {
+        println!(
+            "1 - cos bump: {name}: {d12:.3e}, {d24:.3e}, ratio {:.2}",
+            d12 / d24
+        );
+        assert!(d12 / d24 > RAPIER_ORDER_RATIO, "{name}: {d12} / {d24}");
+    }
+}
+
+/// Diagnostic (run with `--ignored --nocapture`): roll's self-convergence on the 1 mm
+/// half-sine bump with each damper on and off, and on the `1 - cos` bump. The first-order
+/// share leaves with the tyre dampers, and with the half-sine's slope jumps.
 #[test]
 #[ignore = "diagnostic table, asserts nothing"]
 fn diagnose_the_roll_order_with_and_without_dampers() {
@@ -603,6 +689,7 @@ fn diagnose_the_roll_order_with_and_without_dampers() {
         ("no tyre dampers", 2),
         ("no suspension damper", 3),
         ("no roll damper", 4),
+        ("all dampers, 1 - cos bump (continuous slope)", 5),
     ] {
         let mut model = model();
         match which {
@@ -614,48 +701,17 @@ fn diagnose_the_roll_order_with_and_without_dampers() {
             4 => model.multibody.roll_damping = 0.0,
             _ => {}
         }
-        let dampers_off = which == 1;
-        let layout = layout_of(&model, 10, None, false);
-        let runs = [1usize, 2, 4].map(|substeps| {
-            let options = WorldOptions {
-                speed: crate::support::mps(SPEED_6_KMH),
-                dt: 1e-3 / substeps as f64,
-                contact: ContactModel::Point,
-                coupling: BoomCoupling::TwoWay,
-                initial_heave_velocity: 0.0,
-                dampers_off,
-            };
-            let mut world =
-                DriveWorld::new(&layout, Box::new(bump(1e-3, Side::Left)), &options).unwrap();
-            let mut out = [vec![], vec![], vec![]];
-            for _ in 0..4000 {
-                let mut s = world.sample();
-                for _ in 0..substeps {
-                    s = world.step().unwrap();
-                }
-                out[0].push(s.tip_abs[0]);
-                out[1].push(s.tip_abs[1]);
-                out[2].push(s.roll);
+        let changes = self_convergence(&model, which == 1, || -> Box<dyn RoadProfile> {
+            if which == 5 {
+                Box::new(SmoothBump { height: 1e-3 })
+            } else {
+                Box::new(bump(1e-3, Side::Left))
             }
-            out
         });
-        for (i, name) in ["tip_left_abs", "tip_right_abs", "roll"].iter().enumerate() {
-            let scale = peak(&runs[2][i]);
-            let diff = |a: &[f64], b: &[f64]| {
-                a.iter()
-                    .zip(b)
-                    .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
-                    / scale
-            };
-            let (d12, d24) = (
-                diff(&runs[0][i], &runs[1][i]),
-                diff(&runs[1][i], &runs[2][i]),
-            );
-            println!(
-                "{label}: {name}: 1 -> 0.5 ms {d12:.3e}, 0.5 -> 0.25 ms {d24:.3e}, ratio \
-                 {:.2}",
-                d12 / d24
-            );
-        }
+        let (d12, d24) = changes[2];
+        println!(
+            "{label}: roll: 1 -> 0.5 ms {d12:.3e}, 0.5 -> 0.25 ms {d24:.3e}, ratio {:.2}",
+            d12 / d24
+        );
     }
 }

@@ -191,17 +191,7 @@ pub fn validate_request(request: &RunRequest) -> Result<(), InputError> {
     let src = crate::error::REQUEST;
     model::check_dt(src, "dt", request.dt)?;
     model::check_duration(src, "duration", request.duration)?;
-    if request.dt > request.duration {
-        return Err(InputError::invalid(
-            src,
-            "dt",
-            request.dt,
-            format!(
-                "the step must not exceed the duration ({} s): the run would end at dt",
-                request.duration
-            ),
-        ));
-    }
+    model::check_dt_within_duration(src, "dt", request.dt, request.duration)?;
     if let Err(rule) = check_memory(request, 0) {
         return Err(InputError::invalid(
             src,

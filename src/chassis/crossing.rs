@@ -116,17 +116,7 @@ pub const MIN_STABLE_STEPS_PER_BOUNCE: f64 = 2.0;
 pub fn step_warnings(model: &Model, config: &CrossingConfig) -> Result<Vec<String>, InputError> {
     config.validate()?;
     let src = crate::error::REQUEST;
-    if config.dt > config.duration {
-        return Err(InputError::invalid(
-            src,
-            "dt",
-            config.dt,
-            format!(
-                "the step must not exceed the duration ({} s): the run would end at dt",
-                config.duration
-            ),
-        ));
-    }
+    crate::model::check_dt_within_duration(src, "dt", config.dt, config.duration)?;
     let layout = super::MassLayout::from_model(model)?;
     let g = crate::model::GRAVITY;
     let mut out = Vec::new();
@@ -143,27 +133,8 @@ pub fn step_warnings(model: &Model, config: &CrossingConfig) -> Result<Vec<Strin
         ),
     ] {
         let f = (k * g / load).sqrt() / (2.0 * std::f64::consts::PI);
-        let steps = 1.0 / (f * config.dt);
-        if steps < MIN_STABLE_STEPS_PER_BOUNCE {
-            return Err(InputError::invalid(
-                src,
-                "dt",
-                config.dt,
-                format!(
-                    "{steps:.2} steps per period of the {name}'s bounce on its tyres ({f:.3} Hz), \
-                     fewer than {MIN_STABLE_STEPS_PER_BOUNCE}: the contact cannot follow it (use \
-                     at most {:.3e} s)",
-                    1.0 / (MIN_STEPS_PER_BOUNCE * f)
-                ),
-            ));
-        }
-        if steps < MIN_STEPS_PER_BOUNCE {
-            out.push(format!(
-                "dt = {} s gives {steps:.1} steps per period of the {name}'s bounce on its tyres \
-                 ({f:.3} Hz), fewer than {MIN_STEPS_PER_BOUNCE}: the forces are poorly resolved",
-                config.dt
-            ));
-        }
+        let what = format!("the {name}'s bounce on its tyres");
+        out.extend(bounce_guard(&what, f, config.dt, config.dt)?);
     }
     if config.with_obstacle {
         // the block passing under the tyre at the forward speed: its length in steps
@@ -175,6 +146,33 @@ pub fn step_warnings(model: &Model, config: &CrossingConfig) -> Result<Vec<Strin
         )?);
     }
     Ok(out)
+}
+
+/// The guard on a bounce of frequency `f` (Hz; `what` names it) stepped at `step` (s): a
+/// warning below [`MIN_STEPS_PER_BOUNCE`] steps a period, and the refusal below
+/// [`MIN_STABLE_STEPS_PER_BOUNCE`], where the explicit contact step cannot follow it, naming
+/// parameter `dt` with the value `dt` (the output step, of which `step` may be a substep).
+pub fn bounce_guard(what: &str, f: f64, step: f64, dt: f64) -> Result<Option<String>, InputError> {
+    let steps = 1.0 / (f * step);
+    if steps < MIN_STABLE_STEPS_PER_BOUNCE {
+        return Err(InputError::invalid(
+            crate::error::REQUEST,
+            "dt",
+            dt,
+            format!(
+                "{steps:.2} steps per period of {what} ({f:.3} Hz), fewer than \
+                 {MIN_STABLE_STEPS_PER_BOUNCE}: the contact cannot follow it (use a step of at \
+                 most {:.3e} s)",
+                1.0 / (MIN_STEPS_PER_BOUNCE * f)
+            ),
+        ));
+    }
+    Ok((steps < MIN_STEPS_PER_BOUNCE).then(|| {
+        format!(
+            "a step of {step} s gives {steps:.1} steps per period of {what} ({f:.3} Hz), fewer \
+             than {MIN_STEPS_PER_BOUNCE}: the forces are poorly resolved"
+        )
+    }))
 }
 
 /// The guard on a road feature of `length` (m; `name` says what it is) passed at `speed`

@@ -24,7 +24,7 @@ pub(crate) mod world;
 
 pub use contact::{DamperOnset, TyreContact, TyreModel, WheelTyre};
 pub use crossing::{
-    road_feature_guard, run_crossing, step_warnings, Crossing, CrossingConfig,
+    bounce_guard, road_feature_guard, run_crossing, step_warnings, Crossing, CrossingConfig,
     CROSSING_BYTES_PER_SAMPLE, DEFAULT_DT, MIN_STABLE_STEPS_PER_BOUNCE, MIN_STEPS_PER_BOUNCE,
 };
 pub use history::AxleHistory;

@@ -411,6 +411,27 @@ pub fn check_dt(source: &str, field: &str, dt: f64) -> Result<f64, InputError> {
     }
 }
 
+/// Checks that a step `dt` (`field`) does not exceed the run's `duration`: the run would end
+/// at dt.
+pub fn check_dt_within_duration(
+    source: &str,
+    field: &str,
+    dt: f64,
+    duration: f64,
+) -> Result<(), InputError> {
+    if dt > duration {
+        return Err(InputError::invalid(
+            source,
+            field,
+            dt,
+            format!(
+                "the step must not exceed the duration ({duration} s): the run would end at dt"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Checks a duration: finite and > 0.
 pub fn check_duration(source: &str, field: &str, d: f64) -> Result<f64, InputError> {
     if d.is_finite() && d > 0.0 {

@@ -243,8 +243,9 @@ pub fn nozzle_positions(layout: &Layout, options: &DriveOptions) -> Result<Vec<f
     let spacing = options.nozzle_spacing_m;
     let reach = layout.booms.root_offset_m + layout.booms.length_m;
     let half = (reach / spacing + 1e-9).floor();
+    let count = 2.0 * half + 1.0;
     let steps = options.output_steps();
-    if (2.0 * half + 1.0) * (steps as f64 + 1.0) > MAX_NOZZLE_VALUES as f64 {
+    if count * (steps as f64 + 1.0) > MAX_NOZZLE_VALUES as f64 {
         return Err(InputError::invalid(
             crate::error::REQUEST,
             "nozzle_spacing",
@@ -253,7 +254,7 @@ pub fn nozzle_positions(layout: &Layout, options: &DriveOptions) -> Result<Vec<f
                 "{} nozzles over {} steps would keep more than {MAX_NOZZLE_VALUES} nozzle \
                  displacements ({} MB): use a wider spacing, a coarser parameter `dt` or a \
                  shorter parameter `duration`",
-                2.0 * half + 1.0,
+                count,
                 steps,
                 MAX_NOZZLE_VALUES * 8 / 1_000_000
             ),

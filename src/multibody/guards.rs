@@ -6,7 +6,7 @@
 //!
 //! - Each wheel's bounce on its tyre, `f = sqrt(k g / W) / (2 pi)` with `W` the wheel's
 //!   static load: the contact's explicit step cannot follow it below [`MIN_STABLE_STEPS`]
-//!   (the planar crossing's rule, [`crate::chassis::step_warnings`]).
+//!   (the planar crossing's rule, [`crate::chassis::bounce_guard`]).
 //! - The frame's bounce on its suspension with the booms' mass, `f = sqrt(k2 / (m2 + 2 rho A
 //!   L)) / (2 pi)` (the paper's suspension stage, eq. (8), with the booms on it).
 //! - The booms' first two clamped modes, `w_i = (beta_i L)^2 sqrt(E I / (rho A)) / L^2`
@@ -52,76 +52,46 @@ pub type RoadFeatureLength = (&'static str, f64);
 
 /// The guard's warnings for a drive of `layout` on `grid` over a road whose shortest
 /// feature is `feature` (`None`: not checked), or the refusal naming parameter `dt` (or
-/// `speed` for the road) and the largest step that would resolve what it cannot.
+/// `speed` for the road) and the largest (inner) step that would resolve what it cannot.
 pub fn step_warnings(
     layout: &Layout,
     grid: GuardedSteps,
     feature: Option<RoadFeatureLength>,
 ) -> Result<Vec<String>, InputError> {
-    let src = crate::error::REQUEST;
     let dt_out = grid.dt_s;
-    if dt_out > grid.duration_s {
-        return Err(InputError::invalid(
-            src,
-            "dt",
-            dt_out,
-            format!(
-                "the step must not exceed the duration ({} s): the run would end at dt",
-                grid.duration_s
-            ),
-        ));
-    }
+    crate::model::check_dt_within_duration(crate::error::REQUEST, "dt", dt_out, grid.duration_s)?;
     let dt = dt_out / grid.substeps as f64;
     let g = layout.gravity_m_s2;
     let two_pi = 2.0 * std::f64::consts::PI;
-    let mut bounces: Vec<(String, f64)> = layout
-        .wheels
-        .iter()
-        .map(|w| {
-            let f = (w.stiffness_n_per_m * g / w.static_load_n).sqrt() / two_pi;
-            (format!("{} wheel's bounce on its tyre", w.name), f)
-        })
-        .collect();
-    let sprung = layout.frame.mass_kg + layout.booms.mass_kg();
-    bounces.push((
-        "frame's bounce on its suspension".into(),
-        (layout.frame.stiffness_n_per_m / sprung).sqrt() / two_pi,
-    ));
     let mut out = Vec::new();
-    for (name, f) in &bounces {
-        let steps = 1.0 / (f * dt);
-        if steps < MIN_STABLE_STEPS {
-            return Err(InputError::invalid(
-                src,
-                "dt",
-                dt_out,
-                format!(
-                    "{steps:.2} steps per period of the {name} ({f:.3} Hz), fewer than \
-                     {MIN_STABLE_STEPS}: the drive cannot follow it (use an inner step of at \
-                     most {:.3e} s: parameter `dt` over parameter `substeps`)",
-                    1.0 / (MIN_STEPS * f)
-                ),
-            ));
-        }
-        if steps < MIN_STEPS {
-            out.push(format!(
-                "an inner step of {dt} s gives {steps:.1} steps per period of the {name} \
-                 ({f:.3} Hz), fewer than {MIN_STEPS}: the forces are poorly resolved"
-            ));
-        }
+    for w in &layout.wheels {
+        let f = (w.stiffness_n_per_m * g / w.static_load_n).sqrt() / two_pi;
+        let what = format!("the {} wheel's bounce on its tyre", w.name);
+        out.extend(crate::chassis::bounce_guard(&what, f, dt, dt_out)?);
     }
+    let sprung = layout.frame.mass_kg + layout.booms.mass_kg();
+    let f = (layout.frame.stiffness_n_per_m / sprung).sqrt() / two_pi;
+    out.extend(crate::chassis::bounce_guard(
+        "the frame's bounce on its suspension",
+        f,
+        dt,
+        dt_out,
+    )?);
     let booms = &layout.booms;
-    let wave = (booms.youngs_modulus_pa * booms.second_moment_of_area_m4
-        / (booms.density_kg_per_m3 * booms.area_m2))
-        .sqrt();
-    for i in 1..=CHECKED_BOOM_MODES {
-        let beta_l = crate::closed_form::cantilever_root(i).expect("roots 1 and 2 converge");
-        let f = beta_l * beta_l / (booms.length_m * booms.length_m) * wave / two_pi;
+    let modes = crate::closed_form::cantilever_modes(
+        &booms.section(),
+        booms.length_m,
+        CHECKED_BOOM_MODES,
+        0.0,
+    )
+    .expect("the first two cantilever roots converge");
+    for mode in modes {
+        let (i, f) = (mode.index, mode.frequency_hz());
         let steps = 1.0 / (f * dt);
         if steps < MIN_STEPS {
             let w_dt = two_pi * f * dt;
             out.push(format!(
-                "an inner step of {dt} s gives {steps:.1} steps per period of boom mode {i} \
+                "a step of {dt} s gives {steps:.1} steps per period of boom mode {i} \
                  ({f:.3} Hz), fewer than {MIN_STEPS}: Newmark lengthens its period by about \
                  {:.2} %",
                 100.0 * w_dt * w_dt / 12.0

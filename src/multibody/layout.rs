@@ -152,17 +152,22 @@ impl BoomsLayout {
         self.density_kg_per_m3 * self.area_m2 * self.length_m
     }
 
+    /// The booms' cross-section.
+    pub fn section(&self) -> crate::model::BeamSection {
+        crate::model::BeamSection {
+            youngs_modulus: self.youngs_modulus_pa,
+            density: self.density_kg_per_m3,
+            area: self.area_m2,
+            second_moment_of_area: self.second_moment_of_area_m4,
+        }
+    }
+
     /// The FE mesh of one boom (consistent mass).
     pub fn mesh(&self) -> BeamMesh {
         BeamMesh {
             length: self.length_m,
             elements: self.elements,
-            section: crate::model::BeamSection {
-                youngs_modulus: self.youngs_modulus_pa,
-                density: self.density_kg_per_m3,
-                area: self.area_m2,
-                second_moment_of_area: self.second_moment_of_area_m4,
-            },
+            section: self.section(),
             mass_kind: MassKind::Consistent,
         }
     }

@@ -69,7 +69,7 @@ pub fn step_warnings(
         let what = format!("the {} wheel's bounce on its tyre", w.name);
         out.extend(crate::chassis::bounce_guard(&what, f, dt, dt_out)?);
     }
-    let sprung = layout.frame.mass_kg + layout.booms.mass_kg();
+    let sprung = layout.frame.mass_kg + 2.0 * layout.booms.mass_kg();
     let f = (layout.frame.stiffness_n_per_m / sprung).sqrt() / two_pi;
     out.extend(crate::chassis::bounce_guard(
         "the frame's bounce on its suspension",

@@ -652,3 +652,32 @@ fn diagnose_the_energy_floor_against_the_amplitude() {
         }
     }
 }
+
+/// The guard's frame bounce is the suspension on the frame's mass and both booms', `f =
+/// sqrt(k2 / (m2 + 2 rho A L)) / (2 pi)`, computed here from the model (it had counted one
+/// boom): a 0.02 s step warns with that frequency.
+#[test]
+fn step_guard_frame_bounce_carries_both_booms() {
+    let model = load_model(None).unwrap();
+    let o = DriveOptions::defaults();
+    let layout = Layout::from_model(&model, &o.layout).unwrap();
+    let s = &model.boom.section;
+    let booms = 2.0 * s.density * s.area * model.boom.length;
+    let f = (model.suspension.stiffness / (model.suspension.fixed_end_mass + booms)).sqrt()
+        / (2.0 * std::f64::consts::PI);
+    let grid = boomdyn::multibody::GuardedSteps {
+        dt_s: 0.02,
+        substeps: 1,
+        duration_s: 1.0,
+        speed: o.world.speed,
+    };
+    let warnings = boomdyn::multibody::step_warnings(&layout, grid, None).unwrap();
+    let frame = warnings
+        .iter()
+        .find(|w| w.contains("frame's bounce"))
+        .expect("a 0.02 s step warns on the frame's bounce");
+    assert!(
+        frame.contains(&format!("({f:.3} Hz)")),
+        "{frame} (expected {f:.3} Hz)"
+    );
+}
